@@ -76,7 +76,7 @@ void link_dummy_walls(Particles<D>& particles, double spacing, int layers) {
     if (!wants[i]) continue;
     double best = std::numeric_limits<double>::infinity();
     for (auto j : search.neighbors(i)) {
-      if (!is_first[j]) continue;
+      if (!is_first[j] || particles.wall_motion[j] != particles.wall_motion[i]) continue;
       const double d = (particles.position[j] - particles.position[i]).squaredNorm();
       if (d < best - 1e-12 * spacing * spacing) best = d, particles.pressure_source[i] = j;
     }

@@ -40,7 +40,8 @@ template <int D>
 void add_open_container_walls(Particles<D>& particles, double spacing, const CellBox<D>& inside,
                               int layers);
 
-/// Gives every dummy wall particle the nearest first-layer wall particle as its pressure source.
+/// Gives every dummy wall particle the nearest first-layer wall particle of the same wall motion
+/// (a piston's dummies move with it) as its pressure source.
 template <int D>
 void link_dummy_walls(Particles<D>& particles, double spacing, int layers);
 

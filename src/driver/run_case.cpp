@@ -11,6 +11,7 @@
 
 #include "cases/column.hpp"
 #include "cases/dam_break_probe.hpp"
+#include "cases/pipe.hpp"
 #include "cases/taylor_couette.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -39,6 +40,25 @@ CouetteCell couette_cell(const TaylorCouetteParams& p, const Material& m) {
   return cell;
 }
 
+/// The exact theory's description of the simulated pipe.
+template <int D>
+PipeCell pipe_cell(const PipeParams& p, const io::CaseConfig& config) {
+  PipeCell cell;
+  cell.dimension = D;
+  cell.radius = simulated_pipe_radius<D>(p, config.run.spacing);
+  cell.fill_length = p.fill_length;
+  cell.density = config.material.density;
+  cell.gravity = config.run.gravity;
+  cell.piston_speed = p.piston_speed();
+  cell.plastic_viscosity = plastic_viscosity(config.material.rheology);
+  if (const auto* b = std::get_if<RegularizedBingham>(&config.material.rheology))
+    cell.yield_stress = b->p.yield_stress;
+  cell.slips = config.wall.active();
+  cell.viscous_constant = config.wall.viscous_constant;
+  cell.slip_yield_stress = config.wall.yield_stress;
+  return cell;
+}
+
 template <int D>
 BuiltCase<D> build_case(const io::CaseConfig& config) {
   const int layers =
@@ -56,6 +76,9 @@ BuiltCase<D> build_case(const io::CaseConfig& config) {
   } else if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) {
     built.particles = build_dam_break<D>(*dam, config.run.spacing, layers);
     built.probes.push_back(make_dam_break_probe<D>(*dam));
+  } else if (const auto* pipe = std::get_if<PipeParams>(&config.geometry)) {
+    built.particles = build_pipe<D>(*pipe, config.run.end_time, config.run.spacing, layers);
+    built.probes.push_back(make_pipe_probe<D>(*pipe, PipeTheory(pipe_cell<D>(*pipe, config))));
   }
   return built;
 }
@@ -109,7 +132,8 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
                                   config.mps,
                                   {config.material},
                                   config.viscosity_solver,
-                                  config.pressure_solver},
+                                  config.pressure_solver,
+                                  config.wall},
                        std::move(built.particles));
 
   const bool resuming = !options.resume_dir.empty();

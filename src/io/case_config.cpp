@@ -95,6 +95,63 @@ Material read_material(CaseReader& r) {
   return m;
 }
 
+/// `wall.*`: the slip law of the fixed walls (SPEC.md section 5).
+WallSlip read_wall(CaseReader& r) {
+  WallSlip w;
+  const auto law = r.choice("wall.slip", "none", {"none", "murata", "tribological"});
+  if (law == "none") {
+    for (const char* key : {"wall.viscous_constant", "wall.slip_yield_stress",
+                            "wall.slip_regularization_velocity"})
+      if (r.has(key))
+        throw InputError(key, "is set but wall.slip = \"none\": say which slip law it is for");
+    return w;
+  }
+  w.law = law == "murata" ? WallSlip::Law::Murata : WallSlip::Law::Tribological;
+  w.viscous_constant = r.real("wall.viscous_constant", Limits::non_negative(), "Pa s/m");
+  w.yield_stress = r.real("wall.slip_yield_stress", Limits::non_negative(), "Pa");
+  w.regularization_velocity = r.real("wall.slip_regularization_velocity",
+                                     w.regularization_velocity, Limits::positive(), "m/s");
+  if (w.viscous_constant == 0.0 && w.yield_stress == 0.0)
+    throw InputError("wall.viscous_constant",
+                     "and wall.slip_yield_stress are both 0: the wall would be frictionless");
+  return w;
+}
+
+/// `pipe.*` (SPEC.md "Case-file keys"): vertical only so far.
+PipeParams read_pipe(CaseReader& r, const RunParams& run) {
+  PipeParams p;
+  r.choice("pipe.orientation", "vertical", {"vertical"});
+  p.diameter = r.real("pipe.diameter", Limits::positive(), "m");
+  if (p.diameter < 4.0 * run.spacing - 1e-12)
+    throw InputError("pipe.diameter",
+                     fmt::format("{:g} m is {:.3g} spacings of run.spacing = {:g} m; at least 4 "
+                                 "are needed across",
+                                 p.diameter, p.diameter / run.spacing, run.spacing));
+  p.fill_length = read_span(r, "pipe.fill_length", run.spacing);
+  p.flow_rate = r.real("pipe.flow_rate", Limits::positive(), "m3/s");
+  p.slip_layer_thickness = r.real("pipe.slip_layer_thickness", 0.0, Limits::non_negative(), "m");
+  if (p.bulk_radius() < 2.0 * run.spacing)
+    throw InputError("pipe.slip_layer_thickness",
+                     fmt::format("{:g} m leaves a bulk of {:g} m across, under 4 spacings",
+                                 p.slip_layer_thickness, 2.0 * p.bulk_radius()));
+  const double needed = p.fill_length + p.piston_speed() * run.end_time;
+  if (const auto length = r.optional_real("pipe.length", Limits::positive(), "m")) {
+    if (*length < needed + 2.0 * run.spacing)
+      throw InputError("pipe.length",
+                       fmt::format("{:g} m cannot hold the fill ({:g} m) and the piston's travel "
+                                   "({:g} m in run.end_time = {:g} s)",
+                                   *length, p.fill_length, needed - p.fill_length, run.end_time));
+    p.length = *length;
+  }
+  p.probe_heights = r.real_list("pipe.probe_heights", p.probe_heights, Limits::positive(), "m");
+  for (double h : p.probe_heights)
+    if (h >= p.fill_length)
+      throw InputError("pipe.probe_heights",
+                       fmt::format("{:g} m is not inside the fill (pipe.fill_length = {:g} m)", h,
+                                   p.fill_length));
+  return p;
+}
+
 ColumnParams read_column(CaseReader& r, const RunParams& run) {
   ColumnParams p;
   p.width = read_span(r, "column.width", run.spacing);
@@ -171,6 +228,7 @@ CaseConfig read_case(CaseReader& reader) {
   CaseConfig c;
   c.run = read_run(reader);
   c.material = read_material(reader);
+  c.wall = read_wall(reader);
   c.mps = read_mps(reader);
   c.viscosity_solver = read_solver(reader, "solver.viscosity", "cg");
   c.mps.picard_iterations =
@@ -178,10 +236,12 @@ CaseConfig read_case(CaseReader& reader) {
   c.mps.picard_tolerance = reader.real("solver.viscosity.picard_tolerance", c.mps.picard_tolerance,
                                        Limits::above_up_to(0.0, 1.0), "");
   c.pressure_solver = read_solver(reader, "solver.pressure", "bicgstab");
-  c.geometry_kind = reader.choice("geometry.kind", {"column", "dam_break", "taylor_couette"});
+  c.geometry_kind =
+      reader.choice("geometry.kind", {"column", "dam_break", "taylor_couette", "pipe"});
   if (c.geometry_kind == "column") c.geometry = read_column(reader, c.run);
   if (c.geometry_kind == "dam_break") c.geometry = read_dam_break(reader, c.run);
   if (c.geometry_kind == "taylor_couette") c.geometry = read_taylor_couette(reader, c);
+  if (c.geometry_kind == "pipe") c.geometry = read_pipe(reader, c.run);
   reader.finish();
   return c;
 }

@@ -7,20 +7,24 @@
 
 #include "cases/column.hpp"
 #include "cases/dam_break.hpp"
+#include "cases/pipe.hpp"
 #include "cases/taylor_couette.hpp"
 #include "core/run_params.hpp"
 #include "io/case_reader.hpp"
 #include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
+#include "models/walls/wall_slip.hpp"
 #include "solvers/mps/imps_params.hpp"
 
 namespace freshflow::io {
 
-using GeometryParams = std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams>;
+using GeometryParams =
+    std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams, PipeParams>;
 
 struct CaseConfig {
   RunParams run;
   Material material;
+  WallSlip wall;  ///< `wall.*`: the slip law of the fixed walls
   ImpsParams mps;
   linalg::SparseSolverParams viscosity_solver;
   linalg::SparseSolverParams pressure_solver;

@@ -12,6 +12,7 @@ namespace {
 template <int D>
 double pair_coefficient(const ViscosityProblem<D>& problem, const MpsOperators<D>& ops,
                         std::size_t i, std::size_t j, bool j_is_fluid) {
+  if (problem.decoupled && (*problem.decoupled)[j]) return 0.0;
   const double w =
       ops.laplacian_kernel().laplacian_weight((problem.position[j] - problem.position[i]).norm());
   if (w == 0.0) return 0.0;
@@ -69,6 +70,10 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
         entries.emplace_back(unknown_of_[j], -a);
       else
         known += a * velocity[j];  // walls: their prescribed velocity
+    }
+    if (problem.drag) {
+      diagonal += (*problem.drag)[i];
+      known += (*problem.drag_rhs)[i];
     }
     entries.emplace_back(static_cast<int>(k), diagonal);
     std::sort(entries.begin(), entries.end(),

@@ -12,6 +12,8 @@
 // The matrix is symmetric positive definite and the same for every component, so one matrix is
 // assembled and solved for the d components in turn.
 // Missing neighbours at a free surface drop out of the sum (a zero normal gradient).
+// A slipping wall drops out too and acts through the wall drag of wall_friction.hpp: a term
+// drag_i u**_i on the left, its normal part drag_rhs_i on the right.
 
 #include <vector>
 
@@ -30,6 +32,9 @@ struct ViscosityProblem {
   const std::vector<double>& density;    ///< rho of each particle
   const NeighborSearch<D>& neighbors;    ///< built at r^n
   double time_step;
+  const std::vector<std::uint8_t>* decoupled = nullptr;  ///< walls outside the coupling
+  const std::vector<double>* drag = nullptr;             ///< wall drag on the diagonal
+  const std::vector<Vec<D>>* drag_rhs = nullptr;         ///< its normal part, given back
 };
 
 template <int D>

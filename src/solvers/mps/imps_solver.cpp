@@ -28,6 +28,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
       ops_(config_.run.spacing, config_.mps.number_density_radius * config_.run.spacing,
            config_.mps.laplacian_radius * config_.run.spacing),
       search_(geometry.domain, ops_.max_radius()),
+      friction_(config_.wall_slip),
       gravity_(-config_.run.gravity * up<D>()) {
   // Sort once by cell for memory locality; every later loop walks particles in this order.
   particles_.reorder(cell_order(search_, particles_.position));
@@ -138,7 +139,8 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] != ParticleType::Fluid) return;
     shear_rate_[i] = freshflow::shear_rate<D>(
-        velocity_gradient(i, particles_.position, velocity, ops_, search_.neighbors(i)));
+        velocity_gradient(i, particles_.position, velocity, ops_, search_.neighbors(i),
+                          &friction_.decoupled()));
   });
   for (std::size_t m = 0; m < config_.materials.size(); ++m)
     std::visit(
@@ -207,8 +209,15 @@ void ImpsSolver<D>::set_ghost_velocities() {
 template <int D>
 void ImpsSolver<D>::solve_viscosity() {
   const auto start = std::chrono::steady_clock::now();
-  const ViscosityProblem<D> problem{particles_.position, viscosity_, density_, search_,
-                                    config_.run.time_step};
+  friction_.update(particles_, search_, ops_, config_.run.spacing, config_.run.time_step,
+                   density_);
+  ViscosityProblem<D> problem{particles_.position, viscosity_, density_, search_,
+                              config_.run.time_step};
+  if (friction_.active()) {
+    problem.decoupled = &friction_.decoupled();
+    problem.drag = &friction_.drag();
+    problem.drag_rhs = &friction_.drag_rhs();
+  }
   const auto& solver = config_.viscosity_solver;
   update_viscosity(particles_.velocity);  // lagged: the viscosity of u^n
   set_ghost_velocities();

@@ -3,7 +3,8 @@
 //   1. neighbours at r^n, number density n^n; moving walls take their velocity;
 //   2. shear rate (3.16) and effective viscosity from the rheology law;
 //   3. implicit viscosity on u^n (3.8), Picard-iterated with stage 2 when asked; wall
-//      particles enter it with ghost velocities that make the wall surface no-slip;
+//      particles enter it with ghost velocities that make the wall surface no-slip, or, for a
+//      slipping wall, leave it and act through the slip law's drag (wall_friction.hpp);
 //   4. body forces: u** += dt g;
 //   5. temporary positions r* = r^n + dt u** (walls: their prescribed motion), neighbours and
 //      n* there, free-surface flags;
@@ -26,6 +27,7 @@
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/pressure_poisson.hpp"
+#include "solvers/mps/wall_friction.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -37,6 +39,7 @@ struct ImpsConfig {
   std::vector<Material> materials;
   linalg::SparseSolverParams viscosity_solver;
   linalg::SparseSolverParams pressure_solver;
+  WallSlip wall_slip;  ///< the fixed walls' slip law (`wall.*`); moving walls are no-slip
 };
 
 /// What a run has made of the solver beyond its configuration and initial geometry: the
@@ -76,6 +79,8 @@ class ImpsSolver {
   const std::vector<WallReaction<D>>& wall_reactions() const { return reactions_; }
   const std::vector<double>& viscosity() const { return viscosity_; }
   const std::vector<double>& shear_rate() const { return shear_rate_; }
+  /// The slip walls' drag of the last step (empty shares when no wall slips).
+  const WallFriction<D>& wall_friction() const { return friction_; }
 
  private:
   void find_neighbors(const std::vector<Vec<D>>& x, const char* stage);
@@ -99,6 +104,7 @@ class ImpsSolver {
   MpsOperators<D> ops_;
   NeighborSearch<D> search_;
   ImplicitViscosity<D> viscosity_solve_;
+  WallFriction<D> friction_;
   PressurePoisson<D> poisson_;
   Vec<D> gravity_;
   std::vector<double> density_;

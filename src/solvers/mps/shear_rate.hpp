@@ -4,10 +4,12 @@
 // with grad u from the corrected (renormalised) MPS gradient
 //   G_i = [sum_j w (u_j - u_i) r_ij^T / r^2] [sum_j w r_ij r_ij^T / r^2]^-1,
 // which is exact for a linear velocity field whatever the neighbourhood (walls included, free
-// surface too), where the plain d/n0 form is exact only inside a full lattice.
+// surface too), where the plain d/n0 form is exact only inside a full lattice. Particles marked
+// in `excluded` (slipping walls, whose velocity is not the fluid's at the wall) are left out.
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "solvers/mps/mps_operators.hpp"
@@ -18,10 +20,12 @@ template <int D>
 Eigen::Matrix<double, D, D> velocity_gradient(std::size_t i, const std::vector<Vec<D>>& x,
                                               const std::vector<Vec<D>>& u,
                                               const MpsOperators<D>& ops,
-                                              typename MpsOperators<D>::Neighbors nbrs) {
+                                              typename MpsOperators<D>::Neighbors nbrs,
+                                              const std::vector<std::uint8_t>* excluded = nullptr) {
   using Mat = Eigen::Matrix<double, D, D>;
   Mat moment = Mat::Zero(), flux = Mat::Zero();
   for (auto j : nbrs) {
+    if (excluded && !excluded->empty() && (*excluded)[j]) continue;
     const Vec<D> r = x[j] - x[i];
     const double r2 = r.squaredNorm();
     const double w = ops.kernel().weight(std::sqrt(r2));

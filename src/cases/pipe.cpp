@@ -1,0 +1,106 @@
+#include "cases/pipe.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "cases/container.hpp"
+
+namespace freshflow {
+
+double PipeParams::piston_speed() const {
+  return flow_rate / (std::numbers::pi * radius() * radius());
+}
+
+double PipeParams::length_for(double end_time, double spacing) const {
+  return fill_length + piston_speed() * end_time + 5.0 * spacing;
+}
+
+namespace {
+
+/// Distance from the pipe axis of a point (all axes but the vertical last one).
+template <int D>
+double axis_distance(const Vec<D>& x) {
+  double s = 0.0;
+  for (int a = 0; a + 1 < D; ++a) s += x[a] * x[a];
+  return std::sqrt(s);
+}
+
+/// Calls f(offset) for every cross-section lattice point within `reach` of the axis: points
+/// at (i + 1/2 - n/2) l0 per axis, n = round(2 R / l0) cells across, so the lattice is
+/// symmetric about the axis and a 2D channel holds n whole cells.
+template <int D, class F>
+void for_each_cross_point(double radius, double reach, double spacing, F&& f) {
+  const int n = std::max(1, static_cast<int>(std::lround(2.0 * radius / spacing)));
+  const int extra = static_cast<int>(std::ceil((reach - radius) / spacing)) + 1;
+  Vec<D> x = Vec<D>::Zero();
+  std::array<int, 2> k{-extra, -extra};
+  const int hi = n + extra;
+  while (true) {
+    for (int a = 0; a + 1 < D; ++a) x[a] = (k[a] + 0.5 - 0.5 * n) * spacing;
+    if (axis_distance<D>(x) < reach) f(x);
+    int a = 0;
+    while (a + 1 < D && ++k[a] >= hi) k[a] = -extra, ++a;
+    if (a + 1 == D) break;
+  }
+}
+
+}  // namespace
+
+template <int D>
+double simulated_pipe_radius(const PipeParams& p, double spacing) {
+  if (D == 2) return 0.5 * spacing * std::max(1L, std::lround(2.0 * p.bulk_radius() / spacing));
+  long inside = 0;  // 3D: the radius of the circle with the fluid's cross-section area
+  for_each_cross_point<D>(p.bulk_radius(), p.bulk_radius(), spacing, [&](const Vec<D>&) {
+    ++inside;
+  });
+  return std::sqrt(static_cast<double>(inside) / std::numbers::pi) * spacing;
+}
+
+template <int D>
+CaseParticles<D> build_pipe(const PipeParams& p, double end_time, double spacing, int layers) {
+  CaseParticles<D> out;
+  const double bulk = D == 2 ? simulated_pipe_radius<D>(p, spacing) : p.bulk_radius();
+  const long fill_rows = std::lround(p.fill_length / spacing);
+  const double length = p.length > 0.0 ? p.length : p.length_for(end_time, spacing);
+  const long top_rows = std::lround(length / spacing);
+  const double reach = bulk + layers * spacing;
+  for_each_cross_point<D>(p.bulk_radius(), reach, spacing, [&](const Vec<D>& cross) {
+    const double r = axis_distance<D>(cross);
+    ParticleSeed<D> seed;
+    seed.position = cross;
+    if (r < bulk) {  // fluid above the face, the piston below it
+      for (long m = 0; m < fill_rows; ++m) {
+        seed.position[D - 1] = (m + 0.5) * spacing;
+        out.particles.add(seed);
+      }
+      seed.wall_motion = 0;
+      for (int k = 0; k < layers; ++k) {
+        seed.type = k == 0 ? ParticleType::Wall : ParticleType::DummyWall;
+        seed.wall_layer = k;
+        seed.position[D - 1] = -(k + 0.5) * spacing;
+        out.particles.add(seed);
+      }
+      return;
+    }
+    const int layer = static_cast<int>(std::floor((r - bulk) / spacing));
+    seed.type = layer == 0 ? ParticleType::Wall : ParticleType::DummyWall;
+    seed.wall_layer = layer;
+    for (long m = -layers; m < top_rows; ++m) {
+      seed.position[D - 1] = (m + 0.5) * spacing;
+      out.particles.add(seed);
+    }
+  });
+  link_dummy_walls(out.particles, spacing, layers);
+  out.domain = bounding_box(out.particles, 2.0 * spacing);
+  out.domain.hi[D - 1] += 10.0 * spacing;
+  out.motions = {WallMotion<D>::translation(p.piston_speed() * up<D>())};
+  return out;
+}
+
+template double simulated_pipe_radius<2>(const PipeParams&, double);
+template double simulated_pipe_radius<3>(const PipeParams&, double);
+template CaseParticles<2> build_pipe(const PipeParams&, double, double, int);
+template CaseParticles<3> build_pipe(const PipeParams&, double, double, int);
+
+}  // namespace freshflow

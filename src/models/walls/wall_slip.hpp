@@ -1,0 +1,48 @@
+#pragma once
+// Wall slip laws (SPEC.md section 5): Murata's boundary slippage resistance (3.20) for mortar
+// in the L-box and the tribological slip-layer law (5.1) for pipes are one law,
+//
+//   tau = k V + tau_0   while the driving stress exceeds tau_0, V = 0 below it,
+//
+// with k = alpha (Murata) or eta_L (tribological), tau_0 = A or tau_L0 (`wall.viscous_constant`,
+// `wall.slip_yield_stress`). The threshold is regularised like the Bingham law (3.17): the
+// traction is tau = k_eff V with k_eff = k + tau_0 / max(V, V_reg), which is k V + tau_0 for a
+// sliding wall (V >= V_reg) and a stiff linear drag tau_0 / V_reg that holds the material
+// practically at rest below it (`wall.slip_regularization_velocity`, V_reg).
+
+#include <algorithm>
+#include <string>
+
+namespace freshflow {
+
+struct WallSlip {
+  enum class Law { None, Murata, Tribological };
+  Law law = Law::None;
+  double viscous_constant = 0.0;  ///< k: alpha (3.20) or eta_L (5.1), Pa s/m
+  double yield_stress = 0.0;      ///< tau_0: A (3.20) or tau_L0 (5.1), Pa
+  /// V_reg (m/s). Default 1e-4 m/s: a tenth of the slowest speed a probe of ours resolves (the
+  /// stop threshold dt_ref tau_b / (rho l0) of the flow tests is 1e-3 m/s and more).
+  double regularization_velocity = 1e-4;
+
+  bool active() const { return law != Law::None; }
+
+  /// k_eff (Pa s/m): the traction divided by the sliding speed V = |u_t| >= 0.
+  double traction_coefficient(double sliding_speed) const {
+    return viscous_constant + yield_stress / std::max(sliding_speed, regularization_velocity);
+  }
+
+  /// The traction (Pa) at sliding speed V.
+  double traction(double sliding_speed) const {
+    return traction_coefficient(sliding_speed) * sliding_speed;
+  }
+};
+
+inline std::string to_string(WallSlip::Law law) {
+  switch (law) {
+    case WallSlip::Law::Murata: return "murata";
+    case WallSlip::Law::Tribological: return "tribological";
+    default: return "none";
+  }
+}
+
+}  // namespace freshflow
