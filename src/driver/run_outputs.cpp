@@ -127,6 +127,8 @@ void RunOutputs<D>::finish(const RunSummary& summary, const StepView<D>& view,
                        {"other", summary.other_seconds}};
   j["theory"] = nlohmann::json::object();
   for (const auto& probe : probes) probe->summarize(j);
+  for (std::size_t k = summary.warnings.size(); k < j["warnings"].size(); ++k)
+    log(fmt::format("warning: {}", j["warnings"][k].get<std::string>()));  // the probes' own
   std::filesystem::create_directories(dir_ / "profiles");
   for (const auto& probe : probes) probe->write_profiles(dir_ / "profiles");
   io::write_file_atomically((dir_ / "summary.json").string(), j.dump(2) + "\n");

@@ -26,6 +26,18 @@ width = 0.06
 height = 0.1
 )";
 
+/// A small pipe case with `pipe_keys` as its [pipe] section and `wall_keys` as its [wall].
+std::string pipe_case(const std::string& pipe_keys, const std::string& wall_keys =
+                                                        "slip = \"tribological\"\n"
+                                                        "viscous_constant = 893.0\n"
+                                                        "slip_yield_stress = 251.0\n") {
+  return "[run]\nspacing = 0.01\ntime_step = 0.001\nend_time = 0.01\n"
+         "[material]\ndensity = 2354.0\nrheology = \"bingham\"\nplastic_viscosity = 397.0\n"
+         "yield_stress = 190.0\n[geometry]\nkind = \"pipe\"\n[wall]\n" +
+         wall_keys + "[pipe]\n" + pipe_keys;
+}
+const std::string kPipe = "diameter = 0.1\nfill_length = 0.3\n";
+
 struct BadCase {
   const char* name;
   std::string override_or_file;  ///< a --set assignment, or a whole file when it has a newline
@@ -97,7 +109,32 @@ INSTANTIATE_TEST_SUITE_P(
                 "solver.pressure.preconditioner"},
         BadCase{"unknown_section", "pipe.diameter=0.1", "pipe.diameter"},
         BadCase{"time_step_beyond_end", "run.time_step=1", "run.time_step"},
-        BadCase{"method_not_built", "run.method=wcsph", "run.method"}),
+        BadCase{"method_not_built", "run.method=wcsph", "run.method"},
+        BadCase{"pipe_zero_flow_rate", pipe_case(kPipe + "flow_rate = 0.0\n"), "pipe.flow_rate"},
+        BadCase{"pipe_negative_flow_rate", pipe_case(kPipe + "flow_rate = -1e-3\n"),
+                "pipe.flow_rate"},
+        BadCase{"pipe_negative_slip_constant",
+                pipe_case(kPipe + "flow_rate = 1.5e-3\n",
+                          "slip = \"tribological\"\nviscous_constant = -893.0\n"
+                          "slip_yield_stress = 251.0\n"),
+                "wall.viscous_constant"},
+        BadCase{"pipe_short_fill",
+                pipe_case("diameter = 0.1\nfill_length = 0.03\nflow_rate = 1.5e-3\n"),
+                "pipe.fill_length"},
+        BadCase{"pipe_narrow",
+                pipe_case("diameter = 0.03\nfill_length = 0.3\nflow_rate = 1.5e-3\n"),
+                "pipe.diameter"},
+        BadCase{"pipe_probe_outside_fill",
+                pipe_case(kPipe + "flow_rate = 1.5e-3\nprobe_heights = [0.5]\n"),
+                "pipe.probe_heights"},
+        BadCase{"pipe_too_short", pipe_case(kPipe + "flow_rate = 1.5e-3\nlength = 0.2\n"),
+                "pipe.length"},
+        BadCase{"slip_constant_without_law",
+                pipe_case(kPipe + "flow_rate = 1.5e-3\n", "viscous_constant = 893.0\n"),
+                "wall.viscous_constant"},
+        BadCase{"pipe_horizontal",
+                pipe_case(kPipe + "flow_rate = 1.5e-3\norientation = \"horizontal\"\n"),
+                "pipe.orientation"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(BadCase, UnreadableFileIsNamed) {
