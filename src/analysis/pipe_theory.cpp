@@ -36,15 +36,15 @@ double PipeTheory::mean_velocity(double g) const {
     const double y0 = plug(c, g);
     return v_s + g * (r - y0) * (r - y0) * (2.0 * r + y0) / (6.0 * mu * r);
   }
-  return v_s + pumping::bingham_tube_flow_rate(mu, c.yield_stress, r, g) /
-                   (std::numbers::pi * r * r);
+  return v_s +
+         pumping::bingham_tube_flow_rate(mu, c.yield_stress, r, g) / (std::numbers::pi * r * r);
 }
 
 PipeTheory::PipeTheory(const PipeCell& cell) : cell_(cell) {
   const auto& c = cell_;
   // All flow by slip bounds tau_w from above: the bulk's shear only adds flow.
-  const double all_slip = c.slips ? c.slip_yield_stress + c.viscous_constant * c.piston_speed
-                                  : c.yield_stress + 1.0;
+  const double all_slip =
+      c.slips ? c.slip_yield_stress + c.viscous_constant * c.piston_speed : c.yield_stress + 1.0;
   const double guess = std::max(1.0, all_slip / wall_stress(c, 1.0));
   const double g = pumping::solve_increasing([this](double x) { return mean_velocity(x); },
                                              c.piston_speed, 0.0, guess);
@@ -61,9 +61,8 @@ double PipeTheory::velocity(double r) const {
   const double g = exact_.friction_gradient_pa_m, r0 = exact_.plug_radius_m;
   const double x = std::clamp(std::abs(r), r0, c.radius);
   const double factor = c.dimension == 2 ? 2.0 : 4.0;
-  return exact_.slip_velocity_m_s +
-         g / (factor * c.plastic_viscosity) *
-             ((c.radius * c.radius - x * x) - 2.0 * r0 * (c.radius - x));
+  return exact_.slip_velocity_m_s + g / (factor * c.plastic_viscosity) *
+                                        ((c.radius * c.radius - x * x) - 2.0 * r0 * (c.radius - x));
 }
 
 double PipeTheory::pressure(double z) const {
@@ -95,9 +94,9 @@ PipeSolution PipeTheory::thesis_plane(const PipeCell& c, double pipe_radius, dou
     const double tau = r * friction / l;  // (5.8)
     return shear + std::numbers::pi * r * r * slip_velocity(c, tau);
   };
-  const double all_slip = (c.slips ? c.slip_yield_stress + c.viscous_constant * c.piston_speed
-                                   : c.yield_stress + 1.0) *
-                          l / r;
+  const double all_slip =
+      (c.slips ? c.slip_yield_stress + c.viscous_constant * c.piston_speed : c.yield_stress + 1.0) *
+      l / r;
   PipeSolution s;
   s.friction_pressure_pa = pumping::solve_increasing(flow_rate, q, 0.0, std::max(1.0, all_slip));
   s.piston_pressure_pa = head + s.friction_pressure_pa;

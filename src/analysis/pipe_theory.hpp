@@ -31,8 +31,8 @@ struct PipeCell {
   double piston_speed = 0.19;  ///< U, m/s
   double plastic_viscosity = 397.0;
   double yield_stress = 190.0;
-  bool slips = true;              ///< false: no slip (V_s = 0)
-  double viscous_constant = 0.0;  ///< k, Pa s/m
+  bool slips = true;               ///< false: no slip (V_s = 0)
+  double viscous_constant = 0.0;   ///< k, Pa s/m
   double slip_yield_stress = 0.0;  ///< tau_0, Pa
 };
 

@@ -18,14 +18,6 @@ double PipeParams::length_for(double end_time, double spacing) const {
 
 namespace {
 
-/// Distance from the pipe axis of a point (all axes but the vertical last one).
-template <int D>
-double axis_distance(const Vec<D>& x) {
-  double s = 0.0;
-  for (int a = 0; a + 1 < D; ++a) s += x[a] * x[a];
-  return std::sqrt(s);
-}
-
 /// Calls f(offset) for every cross-section lattice point within `reach` of the axis: points
 /// at (i + 1/2 - n/2) l0 per axis, n = round(2 R / l0) cells across, so the lattice is
 /// symmetric about the axis and a 2D channel holds n whole cells.
@@ -51,9 +43,8 @@ template <int D>
 double simulated_pipe_radius(const PipeParams& p, double spacing) {
   if (D == 2) return 0.5 * spacing * std::max(1L, std::lround(2.0 * p.bulk_radius() / spacing));
   long inside = 0;  // 3D: the radius of the circle with the fluid's cross-section area
-  for_each_cross_point<D>(p.bulk_radius(), p.bulk_radius(), spacing, [&](const Vec<D>&) {
-    ++inside;
-  });
+  for_each_cross_point<D>(p.bulk_radius(), p.bulk_radius(), spacing,
+                          [&](const Vec<D>&) { ++inside; });
   return std::sqrt(static_cast<double>(inside) / std::numbers::pi) * spacing;
 }
 

@@ -14,6 +14,7 @@
 // thesis does: the bulk, of radius R - delta, is what is simulated, the slip law acts at its
 // surface, and the piston speed stays Q / (pi R^2) with the pipe's radius R.
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,14 @@ struct PipeParams {
   /// The pipe length needed to hold the fill and the piston's travel over `end_time`.
   double length_for(double end_time, double spacing) const;
 };
+
+/// Distance of a point from the pipe's axis (the vertical line through the origin).
+template <int D>
+double axis_distance(const Vec<D>& x) {
+  double s = 0.0;
+  for (int a = 0; a + 1 < D; ++a) s += x[a] * x[a];
+  return std::sqrt(s);
+}
 
 /// The bulk radius the lattice holds: 2D, half of round(2 (R - delta) / l0) spacings; 3D, the
 /// radius of the circle with the area of the fluid's lattice cells. The theory uses it.

@@ -41,17 +41,11 @@ struct RadialProfile {
     if (u.empty()) return 0.0;
     const double limit = (1.0 - fraction) * u[0];
     for (std::size_t k = 1; k < u.size(); ++k)
-      if (u[k] < limit) return r[k - 1] + (r[k] - r[k - 1]) * (u[k - 1] - limit) / (u[k - 1] - u[k]);
+      if (u[k] < limit)
+        return r[k - 1] + (r[k] - r[k - 1]) * (u[k - 1] - limit) / (u[k - 1] - u[k]);
     return radius;
   }
 };
-
-template <int D>
-double axis_distance(const Vec<D>& x) {
-  double s = 0.0;
-  for (int a = 0; a + 1 < D; ++a) s += x[a] * x[a];
-  return std::sqrt(s);
-}
 
 template <int D>
 class PipeProbe final : public Probe<D> {
@@ -92,14 +86,8 @@ class PipeProbe final : public Probe<D> {
     piston_series_.push_back(piston_pressure_);
     if (v.time > v.end_time - window_ + 0.5 * v.time_step) {
       stress_sum_ += wall_shear_stress_, ++window_steps_;
-      if (window_profile_.count.empty()) window_profile_ = RadialProfile(bins);
-      for (int k = 0; k < bins; ++k) {
-        window_profile_.r_sum[k] += profile.r_sum[k];
-        window_profile_.u_sum[k] += profile.u_sum[k];
-        window_profile_.count[k] += profile.count[k];
-      }
+      accumulate(v, face, bins, profile);
     }
-    if (v.time >= v.end_time - 0.5 * v.time_step) final_profiles(v, face, bins);
   }
 
   std::vector<std::string> columns() const override {
@@ -162,18 +150,22 @@ class PipeProbe final : public Probe<D> {
   }
 
   void write_profiles(const std::filesystem::path& dir) const override {
-    for (std::size_t h = 0; h < params_.probe_heights.size() && h < height_r_.size(); ++h) {
+    std::vector<double> r, u;
+    for (std::size_t h = 0; h < height_profiles_.size(); ++h) {
+      height_profiles_[h].means(r, u);
       std::string csv = "r_m,u_sim_m_s,u_theory_m_s\n";
-      for (std::size_t k = 0; k < height_r_[h].size(); ++k)
-        csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", height_r_[h][k], height_u_[h][k],
-                           theory_.velocity(height_r_[h][k]));
+      for (std::size_t k = 0; k < r.size(); ++k)
+        csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", r[k], u[k], theory_.velocity(r[k]));
       const long mm = std::lround(params_.probe_heights[h] * 1000.0);
       io::write_file_atomically((dir / fmt::format("pipe_h{}.csv", mm)).string(), csv);
     }
     std::string csv = "z_m,p_sim_pa,p_theory_pa\n";
-    for (std::size_t k = 0; k < axial_z_.size(); ++k)
-      csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", axial_z_[k], axial_p_[k],
-                         theory_.pressure(axial_z_[k]));
+    for (std::size_t k = 0; k < axial_count_.size(); ++k) {
+      if (axial_count_[k] == 0.0) continue;
+      const double z = axial_z_[k] / axial_count_[k];
+      csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", z, axial_p_[k] / axial_count_[k],
+                         theory_.pressure(z));
+    }
     io::write_file_atomically((dir / "pipe_axial_pressure.csv").string(), csv);
   }
 
@@ -183,6 +175,8 @@ class PipeProbe final : public Probe<D> {
     out.put(times_), out.put(piston_series_);
     out.put(window_profile_.r_sum), out.put(window_profile_.u_sum);
     out.put(window_profile_.count);
+    for (const auto& h : height_profiles_) out.put(h.r_sum), out.put(h.u_sum), out.put(h.count);
+    out.put(axial_z_), out.put(axial_p_), out.put(axial_count_);
   }
   void restore(io::ByteReader& in) override {
     in.get(spacing_), in.get(window_), in.get(piston_pressure_), in.get(wall_shear_stress_);
@@ -190,6 +184,9 @@ class PipeProbe final : public Probe<D> {
     in.get(times_), in.get(piston_series_);
     in.get(window_profile_.r_sum), in.get(window_profile_.u_sum);
     in.get(window_profile_.count);
+    height_profiles_.assign(params_.probe_heights.size(), RadialProfile{});
+    for (auto& h : height_profiles_) in.get(h.r_sum), in.get(h.u_sum), in.get(h.count);
+    in.get(axial_z_), in.get(axial_p_), in.get(axial_count_);
   }
 
  private:
@@ -201,33 +198,35 @@ class PipeProbe final : public Probe<D> {
     return count > 0 ? sum / count : piston_pressure_;
   }
 
-  /// The profiles at the probe heights (slabs of +-1 spacing) and the axial pressure (bins one
-  /// spacing high, heights above the piston face), at the end of the run.
-  void final_profiles(const StepView<D>& v, double face, int bins) {
-    const auto& x = v.particles.position;
-    height_r_.assign(params_.probe_heights.size(), {});
-    height_u_.assign(params_.probe_heights.size(), {});
-    for (std::size_t h = 0; h < params_.probe_heights.size(); ++h) {
-      RadialProfile slab(bins);
-      const double z = face + params_.probe_heights[h];
-      for (std::size_t i = 0; i < v.particles.size(); ++i)
-        if (v.particles.type[i] == ParticleType::Fluid && std::abs(x[i][D - 1] - z) <= v.spacing)
-          slab.add(axis_distance<D>(x[i]), v.particles.velocity[i][D - 1], v.spacing);
-      slab.means(height_r_[h], height_u_[h]);
+  /// Adds this step to the averages over the window: the mid-fill profile, the profiles at the
+  /// probe heights (slabs of +-1 spacing) and the axial pressure (bins one spacing high, heights
+  /// above the piston face).
+  void accumulate(const StepView<D>& v, double face, int bins, const RadialProfile& mid_fill) {
+    if (window_profile_.count.empty()) {
+      window_profile_ = RadialProfile(bins);
+      height_profiles_.assign(params_.probe_heights.size(), RadialProfile(bins));
+      const auto rows =
+          static_cast<std::size_t>(std::ceil(1.5 * theory_.cell().fill_length / v.spacing));
+      axial_z_.assign(rows, 0.0), axial_p_.assign(rows, 0.0), axial_count_.assign(rows, 0.0);
     }
-    const auto rows = static_cast<std::size_t>(std::ceil(1.5 * theory_.cell().fill_length / v.spacing));
-    std::vector<double> z_sum(rows, 0.0), p_sum(rows, 0.0), count(rows, 0.0);
+    for (int k = 0; k < bins; ++k) {
+      window_profile_.r_sum[k] += mid_fill.r_sum[k];
+      window_profile_.u_sum[k] += mid_fill.u_sum[k];
+      window_profile_.count[k] += mid_fill.count[k];
+    }
+    const auto& x = v.particles.position;
     for (std::size_t i = 0; i < v.particles.size(); ++i) {
       if (v.particles.type[i] != ParticleType::Fluid) continue;
       const double z = x[i][D - 1] - face;
+      for (std::size_t h = 0; h < params_.probe_heights.size(); ++h)
+        if (std::abs(z - params_.probe_heights[h]) <= v.spacing)
+          height_profiles_[h].add(axis_distance<D>(x[i]), v.particles.velocity[i][D - 1],
+                                  v.spacing);
       if (z < 0.0) continue;
       const auto k = static_cast<std::size_t>(z / v.spacing);
-      if (k >= rows) continue;
-      z_sum[k] += z, p_sum[k] += v.particles.pressure[i], count[k] += 1.0;
+      if (k >= axial_count_.size()) continue;
+      axial_z_[k] += z, axial_p_[k] += v.particles.pressure[i], axial_count_[k] += 1.0;
     }
-    axial_z_.clear(), axial_p_.clear();
-    for (std::size_t k = 0; k < rows; ++k)
-      if (count[k] > 0) axial_z_.push_back(z_sum[k] / count[k]), axial_p_.push_back(p_sum[k] / count[k]);
   }
 
   PipeParams params_;
@@ -239,8 +238,8 @@ class PipeProbe final : public Probe<D> {
   long window_steps_ = 0;
   std::vector<double> times_, piston_series_;
   RadialProfile window_profile_;
-  std::vector<std::vector<double>> height_r_, height_u_;
-  std::vector<double> axial_z_, axial_p_;
+  std::vector<RadialProfile> height_profiles_;
+  std::vector<double> axial_z_, axial_p_, axial_count_;
 };
 
 }  // namespace

@@ -100,8 +100,8 @@ WallSlip read_wall(CaseReader& r) {
   WallSlip w;
   const auto law = r.choice("wall.slip", "none", {"none", "murata", "tribological"});
   if (law == "none") {
-    for (const char* key : {"wall.viscous_constant", "wall.slip_yield_stress",
-                            "wall.slip_regularization_velocity"})
+    for (const char* key :
+         {"wall.viscous_constant", "wall.slip_yield_stress", "wall.slip_regularization_velocity"})
       if (r.has(key))
         throw InputError(key, "is set but wall.slip = \"none\": say which slip law it is for");
     return w;
@@ -109,8 +109,8 @@ WallSlip read_wall(CaseReader& r) {
   w.law = law == "murata" ? WallSlip::Law::Murata : WallSlip::Law::Tribological;
   w.viscous_constant = r.real("wall.viscous_constant", Limits::non_negative(), "Pa s/m");
   w.yield_stress = r.real("wall.slip_yield_stress", Limits::non_negative(), "Pa");
-  w.regularization_velocity = r.real("wall.slip_regularization_velocity",
-                                     w.regularization_velocity, Limits::positive(), "m/s");
+  w.regularization_velocity = r.real("wall.slip_regularization_velocity", w.regularization_velocity,
+                                     Limits::positive(), "m/s");
   if (w.viscous_constant == 0.0 && w.yield_stress == 0.0)
     throw InputError("wall.viscous_constant",
                      "and wall.slip_yield_stress are both 0: the wall would be frictionless");

@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "cases/container.hpp"
+
 namespace freshflow {
 namespace {
 
@@ -39,6 +41,7 @@ struct HalfSpace {
       while (a < D && ++k[a] > (a == D - 1 ? rows - 1 : half)) k[a] = a == D - 1 ? -5 : -half, ++a;
       if (a == D) break;
     }
+    link_dummy_walls(particles, kSpacing, 5);  // wall columns, as the geometry builders do
     for (auto& u : particles.velocity) u[0] = 0.2;  // sliding along x
     density.assign(particles.size(), 2000.0);
     Box<D> box{Vec<D>::Constant(-(half + 2) * kSpacing), Vec<D>::Constant((half + 2) * kSpacing)};
@@ -78,7 +81,7 @@ TYPED_TEST_SUITE(WallFrictionTest, Dimensions);
 
 TYPED_TEST(WallFrictionTest, SharesSumToOneWallAreaPerColumn) {
   constexpr int D = TypeParam::value;
-  HalfSpace<D> h(11, 8, -1);
+  HalfSpace<D> h(21, 6, -1);
   WallFriction<D> friction(tribological());
   friction.update(h.particles, h.search, h.ops, kSpacing, 5e-4, h.density);
   const auto rows = h.central_column_shares(friction);
@@ -87,7 +90,7 @@ TYPED_TEST(WallFrictionTest, SharesSumToOneWallAreaPerColumn) {
   EXPECT_NEAR(sum, 1.0, 1e-9);
   ASSERT_GE(rows.size(), 5u);
   EXPECT_DOUBLE_EQ(rows[4], 0.0);  // beyond the Laplacian's radius of 4.1 l0
-  if (D == 2) {  // the first rows of a 2D lattice at re = 4.1 l0 (docs/pipe.md)
+  if (D == 2) {                    // the first rows of a 2D lattice at re = 4.1 l0 (docs/pipe.md)
     EXPECT_NEAR(rows[0], 0.6335, 1e-4);
     EXPECT_NEAR(rows[1], 0.2601, 1e-3);
   }
@@ -95,7 +98,7 @@ TYPED_TEST(WallFrictionTest, SharesSumToOneWallAreaPerColumn) {
 
 TYPED_TEST(WallFrictionTest, DragIsTheSlipLawOverTheParticleMass) {
   constexpr int D = TypeParam::value;
-  HalfSpace<D> h(11, 8, -1);
+  HalfSpace<D> h(21, 6, -1);
   const double dt = 5e-4;
   WallFriction<D> friction(tribological());
   friction.update(h.particles, h.search, h.ops, kSpacing, dt, h.density);

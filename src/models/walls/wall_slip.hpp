@@ -39,9 +39,12 @@ struct WallSlip {
 
 inline std::string to_string(WallSlip::Law law) {
   switch (law) {
-    case WallSlip::Law::Murata: return "murata";
-    case WallSlip::Law::Tribological: return "tribological";
-    default: return "none";
+    case WallSlip::Law::Murata:
+      return "murata";
+    case WallSlip::Law::Tribological:
+      return "tribological";
+    default:
+      return "none";
   }
 }
 

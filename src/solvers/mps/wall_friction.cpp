@@ -1,5 +1,7 @@
 #include "solvers/mps/wall_friction.hpp"
 
+#include <algorithm>
+
 #include "core/parallel.hpp"
 
 namespace freshflow {
@@ -16,22 +18,47 @@ void WallFriction<D>::update(const Particles<D>& p, const NeighborSearch<D>& nei
   if (!active()) return;
   for_each_index(n, [&](std::size_t j) { decoupled_[j] = slipping(p, j); });
   const double c = ops.laplacian_coefficient();
+  const auto& kernel = ops.laplacian_kernel();
+  // g_ij = l0 C w_L (x_i - x_j).n_i: wall particle j's part of fluid particle i's share.
+  auto part = [&](std::size_t i, std::size_t j, const Vec<D>& normal) {
+    const Vec<D> r = p.position[i] - p.position[j];
+    return spacing * c * kernel.laplacian_weight(r.norm()) * r.dot(normal);
+  };
+  std::vector<Vec<D>> normal(n, Vec<D>::Zero());
   for_each_index(n, [&](std::size_t i) {
     if (p.type[i] != ParticleType::Fluid) return;
     Vec<D> sum = Vec<D>::Zero();
+    for (auto j : neighbors.neighbors(i))
+      if (decoupled_[j])
+        sum += kernel.laplacian_weight((p.position[i] - p.position[j]).norm()) *
+               (p.position[i] - p.position[j]);
+    if (sum.norm() > 0.0) normal[i] = sum.normalized();
+  });
+  // Each wall column (a first-layer particle s and the dummies behind it) hands out one wall
+  // area: its raw total T_s is 1 on a lattice but moves with the fluid's distance from the wall
+  // (-12 % for a gap of 0.1 l0) and with its sliding phase (+7 %), so the parts are scaled by
+  // 1 / T_s, at most by kMaxScale where the fluid covers a column only partly (a front).
+  constexpr double kMaxScale = 2.0;
+  std::vector<double> column_total(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {  // serial: a reduction, the same for any thread count
+    if (normal[i].isZero()) continue;
+    for (auto j : neighbors.neighbors(i))
+      if (decoupled_[j])
+        column_total[static_cast<std::size_t>(p.pressure_source[j])] += part(i, j, normal[i]);
+  }
+  for_each_index(n, [&](std::size_t i) {
+    if (normal[i].isZero()) return;
+    double share = 0.0;
     for (auto j : neighbors.neighbors(i)) {
       if (!decoupled_[j]) continue;
-      const Vec<D> r = p.position[i] - p.position[j];
-      sum += ops.laplacian_kernel().laplacian_weight(r.norm()) * r;
+      const double total = column_total[static_cast<std::size_t>(p.pressure_source[j])];
+      share += part(i, j, normal[i]) * std::min(kMaxScale, total > 0.0 ? 1.0 / total : 0.0);
     }
-    const double length = sum.norm();
-    if (length <= 0.0) return;
-    const Vec<D> normal = sum / length;
-    share_[i] = spacing * c * length;
+    share_[i] = share;
     const Vec<D>& u = p.velocity[i];
-    const double sliding = (u - u.dot(normal) * normal).norm();
-    drag_[i] = time_step * share_[i] * slip_.traction_coefficient(sliding) / (density[i] * spacing);
-    drag_rhs_[i] = drag_[i] * u.dot(normal) * normal;
+    const double sliding = (u - u.dot(normal[i]) * normal[i]).norm();
+    drag_[i] = time_step * share * slip_.traction_coefficient(sliding) / (density[i] * spacing);
+    drag_rhs_[i] = drag_[i] * u.dot(normal[i]) * normal[i];
   });
 }
 

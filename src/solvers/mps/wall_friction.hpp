@@ -13,6 +13,9 @@
 // re = 4.1 l0; they sum to 1 per wall column). The wall traction is spread over the same
 // particles with the same shares, so each row's force balance holds for a linear profile and
 // the sum is the wall area: on particle i the acceleration is -(f_i / (rho_i l0)) tau(V_i) t_i.
+// Off the lattice the raw shares of a wall column do not sum to one (they depend on the fluid's
+// distance from the wall and its sliding phase); each column's parts are scaled so that they do
+// (wall_friction.cpp), which keeps the total traction tau times the wetted wall area.
 // n_i is the unit vector of sum_j w_L (x_i - x_j) over the wall particles; V_i is particle i's
 // velocity along the wall (the wall is fixed). The linear part k_eff V goes into the matrix
 // diagonal with k_eff lagged from u^n; only the tangential velocity is resisted, so the normal
