@@ -42,6 +42,8 @@ ImpsParams read_mps(CaseReader& r) {
   p.density_relaxation =
       r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
+  p.corrected_pressure_gradient =
+      r.choice("mps.pressure_gradient", "standard", {"standard", "corrected"}) == "corrected";
   return p;
 }
 

@@ -20,6 +20,9 @@ struct ImpsParams {
   /// Set negative pressures to zero before the gradient (the usual MPS guard against tensile
   /// instability, Koshizuka & Oka 1996).
   bool clamp_negative_pressure = true;
+  /// The pressure gradient's normalisation (`mps.pressure_gradient`): the lattice's d/n0 of
+  /// (3.13), or each particle's corrective matrix (pressure_gradient.hpp).
+  bool corrected_pressure_gradient = false;
   /// Picard iterations of the viscosity solve for a shear-rate dependent viscosity
   /// (`solver.viscosity.picard_iterations`): 1 lags the viscosity one step (computed from u^n);
   /// more recompute it from u** until the largest relative change of the viscosity falls below

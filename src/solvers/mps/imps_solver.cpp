@@ -334,8 +334,9 @@ void ImpsSolver<D>::correct() {
   const double dt = config_.run.time_step;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] == ParticleType::Fluid) {
-      const Vec<D> a = pressure_acceleration(i, predicted_position_, particles_.pressure, density_,
-                                             ops_, search_.neighbors(i));
+      const Vec<D> a = pressure_acceleration(
+          i, predicted_position_, particles_.pressure, density_, ops_, search_.neighbors(i),
+          config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
       particles_.velocity[i] = predicted_velocity_[i] + dt * a;
       particles_.position[i] = predicted_position_[i] + dt * dt * a;
     } else {

@@ -1,8 +1,11 @@
 #include "solvers/mps/wall_friction.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/parallel.hpp"
+#include "solvers/mps/shear_rate.hpp"
 
 namespace freshflow {
 
@@ -55,10 +58,28 @@ void WallFriction<D>::update(const Particles<D>& p, const NeighborSearch<D>& nei
       share += part(i, j, normal[i]) * std::min(kMaxScale, total > 0.0 ? 1.0 / total : 0.0);
     }
     share_[i] = share;
+    // The slip law is evaluated at the wall surface: the velocity along the wall extrapolated
+    // from particle i over its distance d_i to the surface with the lagged normal gradient,
+    // V_w = |u_t - d_i (G n)_t|. Particle i sits d_i + l0/2 in front of its nearest first-layer
+    // wall particle. The extrapolation goes to the right side (lagged), which amplifies a
+    // disturbance where drag (d_i / l0 - 1) > 2; it is scaled down to stay below 1 there.
+    double depth = std::numeric_limits<double>::infinity();
+    for (auto j : neighbors.neighbors(i))
+      if (decoupled_[j] && p.wall_layer[j] == 0)
+        depth = std::min(depth, (p.position[i] - p.position[j]).dot(normal[i]) - 0.5 * spacing);
+    depth = std::max(0.0, std::isfinite(depth) ? depth : 0.0);
     const Vec<D>& u = p.velocity[i];
-    const double sliding = (u - u.dot(normal[i]) * normal[i]).norm();
-    drag_[i] = time_step * share * slip_.traction_coefficient(sliding) / (density[i] * spacing);
-    drag_rhs_[i] = drag_[i] * u.dot(normal[i]) * normal[i];
+    const Vec<D> along = u - u.dot(normal[i]) * normal[i];
+    const Vec<D> slope =
+        velocity_gradient(i, p.position, p.velocity, ops, neighbors.neighbors(i), &decoupled_) *
+        normal[i];
+    Vec<D> correction = depth * (slope - slope.dot(normal[i]) * normal[i]);
+    const Vec<D> at_wall = along - correction;
+    drag_[i] =
+        time_step * share * slip_.traction_coefficient(at_wall.norm()) / (density[i] * spacing);
+    const double gain = drag_[i] * (depth / spacing - 1.0);
+    if (gain > 1.0) correction /= gain;
+    drag_rhs_[i] = drag_[i] * (u.dot(normal[i]) * normal[i] + correction);
   });
 }
 

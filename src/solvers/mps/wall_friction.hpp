@@ -17,10 +17,14 @@
 // distance from the wall and its sliding phase); each column's parts are scaled so that they do
 // (wall_friction.cpp), which keeps the total traction tau times the wetted wall area.
 // n_i is the unit vector of sum_j w_L (x_i - x_j) over the wall particles; V_i is particle i's
-// velocity along the wall (the wall is fixed). The linear part k_eff V goes into the matrix
-// diagonal with k_eff lagged from u^n; only the tangential velocity is resisted, so the normal
-// part of the drag is given back on the right side from u^n (a wall's normal velocity is zero
-// at steady state; the pressure equation enforces it).
+// velocity along the wall (the wall is fixed), taken at the wall surface: V_w = u_t - d_i
+// (du_t/dn) with d_i the particle's distance from the surface and the normal gradient from u^n
+// (with V_i itself the law would see the velocity about one spacing inside the fluid, k gamma_w
+// l0 too fast: 9 % of tau_w for a soft bulk on a stiff slip layer at 2 mm). The linear part
+// k_eff V goes into the matrix diagonal with k_eff lagged from u^n; only the tangential velocity
+// is resisted, so the normal part of the drag and the extrapolation d_i du_t/dn are given back
+// on the right side from u^n (a wall's normal velocity is zero at steady state; the pressure
+// equation enforces it).
 
 #include <cstdint>
 #include <vector>
@@ -55,7 +59,7 @@ class WallFriction {
   const std::vector<std::uint8_t>& decoupled() const { return decoupled_; }
   /// Per particle: dt f_i k_eff / (rho_i l0), added to the viscosity matrix's diagonal.
   const std::vector<double>& drag() const { return drag_; }
-  /// Per particle: drag_i (u^n_i . n_i) n_i, the normal part given back on the right side.
+  /// Per particle: drag_i [(u^n_i . n_i) n_i + d_i (du_t/dn)], given back on the right side.
   const std::vector<Vec<D>>& drag_rhs() const { return drag_rhs_; }
   /// Per particle: f_i, the share of the wall area l0^(d-1) it carries (0 away from walls).
   const std::vector<double>& share() const { return share_; }
