@@ -151,15 +151,17 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
 }
 
 /// No-slip ghost velocities (after Adami, Hu & Adams 2012, extended linearly through the layers):
-/// a first-layer wall particle s mirrors the fluid at its side, u_s = 2 v_s - u~_s, with u~_s the
+/// a first-layer wall particle s mirrors the fluid at its side, u_s = v_s + V(m_s) - u~_s, with u~_s the
 /// fluid velocity at the mirror image of s across the wall surface; a wall particle of layer k
-/// (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(v_s - u~_s) with s its source.
+/// (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(V(m_s) - u~_s) with s its
+/// source, m_s its mirror point and V the wall's rigid motion (extended through the fluid), i.e.
+/// the velocity relative to the wall, u - V, is continued as an odd function of the depth.
 /// With the walls' own velocity instead, the fluid next to a wall sees the wall's rigid motion as
 /// far as the Laplacian reaches (4 layers) and slips: 17 % on the Taylor-Couette profile at 5 mm.
 template <int D>
 void ImpsSolver<D>::set_ghost_velocities() {
   const double spacing = config_.run.spacing;
-  std::vector<Vec<D>> mirror_gap(particles_.size(), Vec<D>::Zero());  // v_s - u(mirror of s)
+  std::vector<Vec<D>> mirror_gap(particles_.size(), Vec<D>::Zero());  // V(m_s) - u(m_s)
   for_each_index(particles_.size(), [&](std::size_t s) {
     if (particles_.type[s] != ParticleType::Wall || particles_.wall_layer[s] != 0) return;
     const auto& x = particles_.position;
@@ -194,7 +196,15 @@ void ImpsSolver<D>::set_ghost_velocities() {
     Vec<D> at_mirror = mean;
     if (std::abs(moment.determinant()) > 1e-6 * std::pow(moment.trace() / D, D))
       at_mirror += flux * moment.inverse() * (mirror - centroid);
-    mirror_gap[s] = u[s] - at_mirror;
+    // The wall's own velocity at the mirror point, not at s: the no-slip condition is on the
+    // velocity relative to the wall's rigid motion V(x), w = u - V, odd across the surface. For
+    // a translation V(mirror) = V(s); for a rotating cylinder V(s) is omega l0 short of
+    // V(mirror), and taking u[s] made the inner cylinder's ghosts act as a wall turning
+    // slower (the 6.7 % profile error of Table 4.1 at 5 mm, 13.6 % at 10 mm).
+    const int m = particles_.wall_motion[s];
+    const Vec<D> wall_at_mirror =
+        m >= 0 ? motions_[static_cast<std::size_t>(m)].velocity_at(mirror) : u[s];
+    mirror_gap[s] = wall_at_mirror - at_mirror;
   });
   for_each_index(particles_.size(), [&](std::size_t j) {
     if (!is_wall(particles_.type[j])) return;
