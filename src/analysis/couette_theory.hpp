@@ -11,6 +11,8 @@
 //   w(r) = [T/(4 pi)(1/r^2 - 1/c^2) - tau_y ln(c/r)]/mu_p,  c = min(r_y, R2),
 // rigid (at rest) outside c. T follows from w(R1) = omega1 (bisection).
 
+#include <vector>
+
 namespace freshflow {
 
 struct CouetteCell {
@@ -18,6 +20,7 @@ struct CouetteCell {
   double inner_omega, outer_omega;    ///< rad/s
   double plastic_viscosity;           ///< Pa s (the Newtonian viscosity when yield_stress = 0)
   double yield_stress = 0.0;          ///< Pa; > 0 needs outer_omega = 0
+  double regularization = 0.0;        ///< beta of (3.17), s; used by RegularizedCouetteTheory
 };
 
 class CouetteTheory {
@@ -35,6 +38,27 @@ class CouetteTheory {
   CouetteCell cell_;
   double torque_ = 0.0;
   double yield_radius_ = 0.0;
+};
+
+/// Steady Couette flow of the regularized Bingham law (3.17), tau = mu_b g + tau_b (1 - e^{-beta g}),
+/// what the simulation solves (the ideal law is its beta -> infinity limit): the shear stress is
+/// again T/(2 pi r^2); g(r) solves tau(g) = T/(2 pi r^2) (monotone, bisection), and
+/// w(r) = integral_r^R2 g(s)/s ds (outer cylinder at rest), T from w(R1) = omega1. No plug: the
+/// fluid outside r_y creeps at g ~ tau/(mu_b + tau_b beta). Tabulated on a fine radial grid.
+class RegularizedCouetteTheory {
+ public:
+  explicit RegularizedCouetteTheory(const CouetteCell& cell, int intervals = 4000);
+  double velocity(double r) const;
+  double torque() const { return torque_; }
+  /// The smallest radius past which the speed stays under `fraction` of the inner wall's.
+  double still_radius(double fraction) const;
+
+ private:
+  void tabulate(double torque);
+  CouetteCell cell_;
+  int intervals_;
+  double torque_ = 0.0;
+  std::vector<double> omega_;  ///< w at R1 + k (R2 - R1)/intervals
 };
 
 }  // namespace freshflow
