@@ -4,9 +4,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <variant>
 
 #include "cases/container.hpp"
+#include "core/neighbor_search.hpp"
 #include "io/atomic_file.hpp"
+#include "solvers/mps/mps_operators.hpp"
+#include "solvers/mps/shear_rate.hpp"
 
 namespace freshflow {
 namespace {
@@ -26,28 +31,54 @@ void add_ring(Particles<D>& particles, double radius, double spacing, int ring,
   }
 }
 
+/// The torque per length carried by the fluid's shear stress across the cylinder of radius r,
+/// T(r) = -2 pi r^2 tau_rtheta(r) (the torque that drives the inner cylinder; in steady flow the
+/// same on every r, docs/taylor_couette.md), at fluid particle i: tau = 2 mu(gamma_dot) D with D
+/// the symmetric part of the corrected velocity gradient (shear_rate.hpp) and mu the case's
+/// rheology at that shear rate, tau_rtheta = e_r . tau . e_theta.
+template <int D>
+double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsOperators<D>& ops,
+                           const NeighborSearch<D>& search, const Rheology& law) {
+  const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i));
+  const Eigen::Matrix<double, D, D> rate = 0.5 * (grad + grad.transpose());
+  const double mu = std::visit([&](const auto& l) { return l.viscosity(shear_rate<D>(grad)); }, law);
+  const auto& x = p.position[i];
+  const double r = std::hypot(x[0], x[1]);
+  Vec<D> e_r = Vec<D>::Zero(), e_t = Vec<D>::Zero();
+  e_r[0] = x[0] / r, e_r[1] = x[1] / r;
+  e_t[0] = -x[1] / r, e_t[1] = x[0] / r;
+  const double tau_rt = 2.0 * mu * e_r.dot(rate * e_t);
+  return -2.0 * std::numbers::pi * r * r * tau_rt;
+}
+
 template <int D>
 class TaylorCouetteProbe final : public Probe<D> {
  public:
-  TaylorCouetteProbe(const TaylorCouetteParams& p, const CouetteCell& cell)
-      : params_(p), theory_(cell) {}
+  TaylorCouetteProbe(const TaylorCouetteParams& p, const CouetteCell& cell,
+                     const TaylorCouetteStress& stress)
+      : params_(p), cell_(cell), theory_(cell), stress_(stress) {}
 
   void after_step(const StepView<D>& view) override {
     spacing_ = view.spacing;
-    if (!view.wall_reactions.empty()) torque_ = -view.wall_reactions[0].torque;
+    if (!view.wall_reactions.empty()) wall_torque_ = -view.wall_reactions[0].torque;
     if (view.wall_reactions.size() > 1) outer_torque_ = view.wall_reactions[1].torque;
-    if (view.time >= 0.8 * view.end_time - 0.5 * view.time_step) {
-      torque_sum_ += torque_;
-      ++torque_samples_;
-    }
-    if (view.step % 10 == 0 || view.time >= view.end_time - 0.5 * view.time_step)
+    const bool last = view.time >= view.end_time - 0.5 * view.time_step;
+    const bool averaging = view.time >= 0.8 * view.end_time - 0.5 * view.time_step;
+    if (view.step % 10 == 0 || last) {
       bin(view.particles);
+      measure_torque(view.particles, averaging);
+    }
+    if (averaging) {
+      wall_torque_sum_ += wall_torque_;
+      ++wall_torque_samples_;
+    }
   }
 
   std::vector<std::string> columns() const override {
-    return {"torque_per_length_n_m", "outer_torque_per_length_n_m"};
+    return {"torque_per_length_n_m", "wall_reaction_torque_per_length_n_m",
+            "outer_torque_per_length_n_m"};
   }
-  std::vector<double> values() const override { return {torque_, outer_torque_}; }
+  std::vector<double> values() const override { return {torque_, wall_torque_, outer_torque_}; }
 
   void summarize(nlohmann::json& s) const override {
     double num = 0.0, den = 0.0;
@@ -60,6 +91,10 @@ class TaylorCouetteProbe final : public Probe<D> {
     s["theory"]["velocity_profile_rel_l2_error"] = 0.0;
     s["torque_per_length_n_m"] = torque_samples_ ? torque_sum_ / torque_samples_ : torque_;
     s["theory"]["torque_per_length_n_m"] = theory_.torque();
+    // Diagnostic: the torque of the viscous term's wall reactions (mu du/dr traction, see
+    // docs/taylor_couette.md), not the fluid's stress.
+    s["wall_reaction_torque_per_length_n_m"] =
+        wall_torque_samples_ ? wall_torque_sum_ / wall_torque_samples_ : wall_torque_;
     if (theory_.yield_radius() < params_.outer_radius) {
       // Where the profile first falls below 1 % of the inner wall speed.
       const double still = 0.01 * params_.inner_omega * params_.inner_radius;
@@ -71,6 +106,21 @@ class TaylorCouetteProbe final : public Probe<D> {
         }
       s["yield_radius_m"] = r_y;
       s["theory"]["yield_radius_m"] = theory_.yield_radius();
+      // What the regularization (3.17) alone changes: the exact solution of the regularized
+      // law, its profile's rel. L2 distance from the ideal one on the same bins, its torque,
+      // and the same 1 % criterion applied to it.
+      if (cell_.regularization > 0.0) {
+        const RegularizedCouetteTheory reg(cell_);
+        double rnum = 0.0, rden = 0.0;
+        for (double r : radius_) {
+          const double exact = theory_.velocity(r), d = reg.velocity(r) - exact;
+          rnum += d * d, rden += exact * exact;
+        }
+        auto& t = s["theory"]["regularized"];
+        t["velocity_profile_rel_l2_error"] = rden > 0 ? std::sqrt(rnum / rden) : 0.0;
+        t["torque_per_length_n_m"] = reg.torque();
+        t["yield_radius_m"] = reg.still_radius(0.01);
+      }
     }
   }
 
@@ -80,15 +130,26 @@ class TaylorCouetteProbe final : public Probe<D> {
       csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", radius_[k], speed_[k],
                          theory_.velocity(radius_[k]));
     io::write_file_atomically((dir / "taylor_couette.csv").string(), csv);
+    // T(r) = -2 pi r^2 tau_rtheta, binned like the profile, averaged over the last 20 %.
+    std::string tcsv = "r_m,torque_sim_n_m_per_m,torque_theory_n_m_per_m\n";
+    for (std::size_t k = 0; k < torque_bin_count_.size(); ++k)
+      if (torque_bin_count_[k] > 0)
+        tcsv += fmt::format("{:.9g},{:.9g},{:.9g}\n", torque_bin_r_[k] / torque_bin_count_[k],
+                            torque_bin_sum_[k] / torque_bin_count_[k], theory_.torque());
+    io::write_file_atomically((dir / "taylor_couette_torque.csv").string(), tcsv);
   }
 
   void save(io::ByteWriter& out) const override {
     out.put(spacing_), out.put(torque_), out.put(torque_sum_), out.put(outer_torque_);
     out.put(torque_samples_), out.put(radius_), out.put(speed_);
+    out.put(wall_torque_), out.put(wall_torque_sum_), out.put(wall_torque_samples_);
+    out.put(torque_bin_r_), out.put(torque_bin_sum_), out.put(torque_bin_count_);
   }
   void restore(io::ByteReader& in) override {
     in.get(spacing_), in.get(torque_), in.get(torque_sum_), in.get(outer_torque_);
     in.get(torque_samples_), in.get(radius_), in.get(speed_);
+    in.get(wall_torque_), in.get(wall_torque_sum_), in.get(wall_torque_samples_);
+    in.get(torque_bin_r_), in.get(torque_bin_sum_), in.get(torque_bin_count_);
   }
 
  private:
@@ -113,12 +174,56 @@ class TaylorCouetteProbe final : public Probe<D> {
         radius_.push_back(r_sum[k] / count[k]), speed_.push_back(u_sum[k] / count[k]);
   }
 
+  /// The shear-stress torque T(r) at every fluid particle whose gradient stencil (radius re)
+  /// holds fluid only, i.e. more than re from both walls; torque_ is their mean. In the
+  /// averaging window the mean and the per-bin values are accumulated.
+  void measure_torque(const Particles<D>& p, bool averaging) {
+    if (!ops_) {
+      ops_.emplace(spacing_, stress_.number_density_radius * spacing_,
+                   stress_.laplacian_radius * spacing_);
+      Box<D> box = bounding_box(p, 2.0 * spacing_);
+      search_.emplace(box, ops_->kernel().re);
+    }
+    std::vector<std::uint8_t> needs(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) needs[i] = p.type[i] == ParticleType::Fluid;
+    if (search_->build(p.position, needs)) return;  // a particle left the box: no sample
+    const double margin = stress_.number_density_radius * spacing_;
+    const int bins =
+        static_cast<int>(std::lround((params_.outer_radius - params_.inner_radius) / spacing_));
+    if (torque_bin_count_.empty()) torque_bin_r_.assign(bins, 0.0), torque_bin_sum_ = torque_bin_r_,
+                                   torque_bin_count_ = torque_bin_r_;
+    double sum = 0.0;
+    long count = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!needs[i]) continue;
+      const double r = std::hypot(p.position[i][0], p.position[i][1]);
+      const int k = static_cast<int>(std::floor((r - params_.inner_radius) / spacing_));
+      const bool interior =
+          r > params_.inner_radius + margin && r < params_.outer_radius - margin;
+      if (!interior && !averaging) continue;
+      const double t = shear_stress_torque(i, p, *ops_, *search_, stress_.rheology);
+      if (interior) sum += t, ++count;
+      if (averaging && k >= 0 && k < bins)
+        torque_bin_r_[k] += r, torque_bin_sum_[k] += t, torque_bin_count_[k] += 1.0;
+    }
+    if (count == 0) return;
+    torque_ = sum / count;
+    if (averaging) torque_sum_ += torque_, ++torque_samples_;
+  }
+
   TaylorCouetteParams params_;
+  CouetteCell cell_;
   CouetteTheory theory_;
+  TaylorCouetteStress stress_;
+  std::optional<MpsOperators<D>> ops_;
+  std::optional<NeighborSearch<D>> search_;
   double spacing_ = 0.0;
   double torque_ = 0.0, torque_sum_ = 0.0, outer_torque_ = 0.0;
   long torque_samples_ = 0;
+  double wall_torque_ = 0.0, wall_torque_sum_ = 0.0;
+  long wall_torque_samples_ = 0;
   std::vector<double> radius_, speed_;
+  std::vector<double> torque_bin_r_, torque_bin_sum_, torque_bin_count_;
 };
 
 }  // namespace
@@ -155,15 +260,18 @@ CaseParticles<D> build_taylor_couette(const TaylorCouetteParams& p, double spaci
 
 template <int D>
 std::unique_ptr<Probe<D>> make_taylor_couette_probe(const TaylorCouetteParams& p,
-                                                    const CouetteCell& cell) {
-  return std::make_unique<TaylorCouetteProbe<D>>(p, cell);
+                                                    const CouetteCell& cell,
+                                                    const TaylorCouetteStress& stress) {
+  return std::make_unique<TaylorCouetteProbe<D>>(p, cell, stress);
 }
 
 template CaseParticles<2> build_taylor_couette(const TaylorCouetteParams&, double, int);
 template CaseParticles<3> build_taylor_couette(const TaylorCouetteParams&, double, int);
 template std::unique_ptr<Probe<2>> make_taylor_couette_probe(const TaylorCouetteParams&,
-                                                             const CouetteCell&);
+                                                             const CouetteCell&,
+                                                             const TaylorCouetteStress&);
 template std::unique_ptr<Probe<3>> make_taylor_couette_probe(const TaylorCouetteParams&,
-                                                             const CouetteCell&);
+                                                             const CouetteCell&,
+                                                             const TaylorCouetteStress&);
 
 }  // namespace freshflow

@@ -9,6 +9,7 @@
 #include "analysis/couette_theory.hpp"
 #include "analysis/probe.hpp"
 #include "cases/case_particles.hpp"
+#include "models/rheology/rheology.hpp"
 
 namespace freshflow {
 
@@ -24,11 +25,21 @@ struct TaylorCouetteParams {
 template <int D>
 CaseParticles<D> build_taylor_couette(const TaylorCouetteParams& p, double spacing, int layers);
 
+/// What the probe needs to measure the fluid's shear stress: the rheology law (the effective
+/// viscosity at the measured shear rate) and the MPS radii in spacings (the gradient stencil).
+struct TaylorCouetteStress {
+  Rheology rheology;
+  double number_density_radius = 2.1;
+  double laplacian_radius = 4.1;
+};
+
 /// Profile (binned one spacing wide), its relative L2 error, the driving torque per length on
-/// the inner cylinder (mean over the last 20 % of the run) and, with a yield stress, the yield
-/// radius: each against CouetteTheory.
+/// the inner cylinder from the fluid's shear stress, T = -2 pi r^2 tau_rtheta averaged over the
+/// gap's interior and the last 20 % of the run (docs/taylor_couette.md) and, with a yield
+/// stress, the yield radius: each against CouetteTheory.
 template <int D>
 std::unique_ptr<Probe<D>> make_taylor_couette_probe(const TaylorCouetteParams& p,
-                                                    const CouetteCell& cell);
+                                                    const CouetteCell& cell,
+                                                    const TaylorCouetteStress& stress);
 
 }  // namespace freshflow

@@ -35,7 +35,7 @@ CouetteCell couette_cell(const TaylorCouetteParams& p, const Material& m) {
   CouetteCell cell{p.inner_radius, p.outer_radius, p.inner_omega, p.outer_omega,
                    plastic_viscosity(m.rheology)};
   if (const auto* b = std::get_if<RegularizedBingham>(&m.rheology))
-    cell.yield_stress = b->p.yield_stress;
+    cell.yield_stress = b->p.yield_stress, cell.regularization = b->p.regularization;
   return cell;
 }
 
@@ -51,7 +51,9 @@ BuiltCase<D> build_case(const io::CaseConfig& config) {
         make_column_probe<D>(*column, config.material.density, config.run.gravity));
   } else if (const auto* tc = std::get_if<TaylorCouetteParams>(&config.geometry)) {
     built.particles = build_taylor_couette<D>(*tc, config.run.spacing, layers);
-    built.probes.push_back(make_taylor_couette_probe<D>(*tc, couette_cell(*tc, config.material)));
+    built.probes.push_back(make_taylor_couette_probe<D>(
+        *tc, couette_cell(*tc, config.material),
+        {config.material.rheology, config.mps.number_density_radius, config.mps.laplacian_radius}));
     built.run.gravity = 0.0;  // 2D is the horizontal plane
   } else if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) {
     built.particles = build_dam_break<D>(*dam, config.run.spacing, layers);
