@@ -42,6 +42,10 @@ ImpsParams read_mps(CaseReader& r) {
   p.density_relaxation =
       r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
+  p.viscous_stress =
+      r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric"}) == "symmetric"
+          ? ImpsParams::ViscousStress::Symmetric
+          : ImpsParams::ViscousStress::Laplacian;
   return p;
 }
 

@@ -25,6 +25,11 @@ struct ImpsParams {
   /// more recompute it from u** until the largest relative change of the viscosity falls below
   /// `solver.viscosity.picard_tolerance`.
   int picard_iterations = 1;
+  /// The viscous term (`mps.viscous_stress`): "laplacian" is (3.8), div(mu grad u), exact for a
+  /// constant viscosity; "symmetric" adds the part of div(2 mu D) that (3.8) omits where the
+  /// viscosity varies, (grad u)^T grad mu, explicitly from u^n (docs/taylor_couette.md).
+  enum class ViscousStress { Laplacian, Symmetric };
+  ViscousStress viscous_stress = ViscousStress::Laplacian;
   double picard_tolerance = 1e-3;
 };
 

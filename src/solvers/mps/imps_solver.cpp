@@ -214,6 +214,39 @@ void ImpsSolver<D>::set_ghost_velocities() {
   });
 }
 
+/// div(2 mu D) = div(mu grad u) + (grad u)^T grad mu for a divergence-free u: the second term,
+/// which the Laplacian form (3.8) omits, explicitly from u^n (walls with their ghost velocities)
+/// and the viscosity of u^n, u* += dt/rho (grad u)^T grad mu. grad mu is the corrected gradient
+/// over the fluid neighbours only (a wall particle has no effective viscosity of its own).
+template <int D>
+void ImpsSolver<D>::add_viscosity_gradient_term() {
+  const double dt = config_.run.time_step;
+  const auto& x = particles_.position;
+  std::vector<Vec<D>> term(particles_.size(), Vec<D>::Zero());
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] != ParticleType::Fluid) return;
+    const auto grad_u =
+        velocity_gradient(i, x, predicted_velocity_, ops_, search_.neighbors(i));
+    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+    Vec<D> flux = Vec<D>::Zero();
+    for (auto j : search_.neighbors(i)) {
+      if (particles_.type[j] != ParticleType::Fluid) continue;
+      const Vec<D> r = x[j] - x[i];
+      const double r2 = r.squaredNorm();
+      const double w = ops_.kernel().weight(std::sqrt(r2));
+      if (w == 0.0) continue;
+      moment += (w / r2) * r * r.transpose();
+      flux += (w / r2) * (viscosity_[j] - viscosity_[i]) * r;
+    }
+    if (std::abs(moment.determinant()) < 1e-6 * std::pow(moment.trace() / D, D)) return;
+    const Vec<D> grad_mu = moment.inverse() * flux;  // moment is symmetric
+    term[i] = dt / density_[i] * (grad_u.transpose() * grad_mu);
+  });
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] == ParticleType::Fluid) predicted_velocity_[i] += term[i];
+  });
+}
+
 template <int D>
 void ImpsSolver<D>::solve_viscosity() {
   const auto start = std::chrono::steady_clock::now();
@@ -222,6 +255,8 @@ void ImpsSolver<D>::solve_viscosity() {
   const auto& solver = config_.viscosity_solver;
   update_viscosity(particles_.velocity);  // lagged: the viscosity of u^n
   set_ghost_velocities();
+  if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
+    add_viscosity_gradient_term();
   stats_.viscosity_iterations = 0;
   for (int k = 0; k < config_.mps.picard_iterations; ++k) {
     if (k > 0) {  // Picard: the viscosity of the last u**, then solve again from u^n
@@ -236,6 +271,8 @@ void ImpsSolver<D>::solve_viscosity() {
         if (particles_.type[i] == ParticleType::Fluid)
           predicted_velocity_[i] = particles_.velocity[i];
       });
+      if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
+        add_viscosity_gradient_term();
     }
     const auto report =
         viscosity_solve_.solve(problem, ops_, solver, particles_, predicted_velocity_);

@@ -83,6 +83,7 @@ class ImpsSolver {
   void begin_prediction();                                     // u** from u^n, wall velocities
   void update_viscosity(const std::vector<Vec<D>>& velocity);  // stage 2
   void set_ghost_velocities();                                 // no-slip walls for stage 3
+  void add_viscosity_gradient_term();  // mps.viscous_stress = "symmetric"
   void solve_viscosity();                                      // stage 3
   void apply_body_forces();                                    // stage 4
   void predict_positions();                                    // stage 5
