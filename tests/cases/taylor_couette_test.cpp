@@ -1,11 +1,10 @@
-// Taylor-Couette flow against the exact solutions of analysis/couette_theory.hpp.
+// Taylor-Couette flow against the exact solutions of analysis/couette_theory.hpp
+// (docs/taylor_couette.md has the numbers and why these tolerances).
 //
-// What holds today and is asserted here: in a thin gap (a nearly plane Couette flow) the I-MPS
-// profile is within 2 % of the exact one and the torque is what the discrete viscous term
-// transmits within 4 %; in the thesis's cell
-// (Table 4.1) at 10 mm the profile is within 15 %, the torque about half (docs/taylor_couette.md:
-// the inner cylinder's curvature and the Laplacian form of the viscous stress). The issue's
-// targets at 5 mm (profile < 5 %, torque within 5 %) are not met yet.
+// Fast versions at 10 mm; the thesis's 5 mm runs are in tests/slow/taylor_couette_slow_test.cpp.
+// At 10 mm (R1 = 5 l0) the Newtonian profile of Table 4.1 is uniformly about 2 % slow (1.9 %
+// measured at 0.5 s; 0.74 % at 5 mm), and the torque, taken from the fluid's shear stress, follows
+// it (-2.1 %): the tolerances are 3 % and 4 %.
 
 #include <gtest/gtest.h>
 
@@ -25,6 +24,10 @@ nlohmann::json run_tc(const std::string& file, const std::string& extra,
   return testing::read_json(scratch / "run" / "summary.json");
 }
 
+double torque_ratio(const nlohmann::json& s) {
+  return s["torque_per_length_n_m"].get<double>() / s["theory"]["torque_per_length_n_m"].get<double>();
+}
+
 TEST(TaylorCouette, ThinGapIsPlaneCouetteFlow) {
   ScratchDir scratch("tc_thin_gap");
   const auto s =
@@ -34,27 +37,45 @@ TEST(TaylorCouette, ThinGapIsPlaneCouetteFlow) {
              "--set run.end_time=0.3",
              scratch);
   EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.02);
-  // The viscous term (3.8) is div(mu grad u): its traction on the inner wall is mu du/dr, not
-  // the symmetric mu r d(u/r)/dr, so the torque it transmits is 2 pi R1^2 mu |A - B/R1^2|, a
-  // share |A - B/R1^2| / (2 B/R1^2) of the exact one (0.898 here). Checking the torque against
-  // that share checks the size of the discrete viscous coupling (the Laplacian's C).
-  const double r1 = 0.5, r2 = 0.56, w1 = 0.1, mu = 100.0;
-  const double a = -w1 * r1 * r1 / (r2 * r2 - r1 * r1),
-               b = w1 * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
-  const double laplacian_form = 2.0 * 3.14159265358979 * r1 * r1 * mu * std::abs(a - b / (r1 * r1));
-  EXPECT_NEAR(s["torque_per_length_n_m"].get<double>() / laplacian_form, 1.0, 0.04);
+  EXPECT_NEAR(torque_ratio(s), 1.0, 0.03);
   EXPECT_TRUE(std::filesystem::exists(scratch / "run/profiles/taylor_couette.csv"));
+  EXPECT_TRUE(std::filesystem::exists(scratch / "run/profiles/taylor_couette_torque.csv"));
 }
 
-TEST(TaylorCouette, ThesisCellAtTenMillimetres) {
-  ScratchDir scratch("tc_table_4_1");
-  const auto s = run_tc("cases/thesis/taylor_couette.toml",
-                        "--set run.spacing=0.01 --set run.end_time=0.5", scratch);
-  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.15);
-  const double torque_ratio =
-      s["torque_per_length_n_m"].get<double>() / s["theory"]["torque_per_length_n_m"].get<double>();
-  EXPECT_GT(torque_ratio, 0.4);
-  EXPECT_LT(torque_ratio, 1.1);
+// Table 4.1 at 10 mm, and the same cell with half the viscosity: the profile of a Newtonian
+// fluid does not depend on the viscosity, the torque is proportional to it. The torque is
+// measured from the fluid's stress (mu_eff times the measured strain rate), so this checks that
+// it sees the viscosity and not only the kinematics.
+TEST(TaylorCouette, ThesisCellAtTenMillimetresAndTheTorqueScalesWithTheViscosity) {
+  ScratchDir full("tc_table_4_1"), half("tc_table_4_1_half_mu");
+  const std::string common = "--set run.spacing=0.01 --set run.end_time=0.4";
+  const auto s = run_tc("cases/thesis/taylor_couette.toml", common, full);
+  const auto h =
+      run_tc("cases/thesis/taylor_couette.toml", common + " --set material.plastic_viscosity=50", half);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.03);
+  EXPECT_NEAR(torque_ratio(s), 1.0, 0.04);
+  EXPECT_LT(h["velocity_profile_rel_l2_error"].get<double>(), 0.03);
+  EXPECT_NEAR(torque_ratio(h), 1.0, 0.04);
+  EXPECT_NEAR(h["torque_per_length_n_m"].get<double>() / s["torque_per_length_n_m"].get<double>(),
+              0.5, 0.01);
+}
+
+// The Bingham cell at 10 mm holds what it does today, not the exact solution (the open
+// criterion is tests/slow/taylor_couette_slow_test.cpp): with the Laplacian form (3.8) the
+// profile is 29.7 % off (18 % of it is the form's continuum limit, tools/couette_viscous_forms.py)
+// and the plug creeps, so the first bin under 1 % of the wall speed is the last. The summary
+// carries the regularized law's exact solution as a reference: 2.07 % from the ideal profile on
+// these bins, r_y 0.1064 m by the probe's criterion.
+TEST(TaylorCouette, BinghamCellAtTenMillimetres) {
+  ScratchDir scratch("tc_bingham_10mm");
+  const auto s = run_tc("cases/verification/taylor_couette_bingham.toml",
+                        "--set run.spacing=0.01 --set run.end_time=0.3", scratch);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.35);
+  EXPECT_GT(s["yield_radius_m"].get<double>(), s["theory"]["yield_radius_m"].get<double>());
+  const auto& reg = s["theory"]["regularized"];
+  EXPECT_NEAR(reg["velocity_profile_rel_l2_error"].get<double>(), 0.0207, 0.001);
+  EXPECT_NEAR(reg["yield_radius_m"].get<double>(), 0.1064, 0.0005);
+  EXPECT_NEAR(reg["torque_per_length_n_m"].get<double>(), 7.0555, 0.005);
 }
 
 TEST(TaylorCouette, BadGapIsRejected) {
