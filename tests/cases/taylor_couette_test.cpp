@@ -2,9 +2,10 @@
 // (docs/taylor_couette.md has the numbers and why these tolerances).
 //
 // Fast versions at 10 mm; the thesis's 5 mm runs are in tests/slow/taylor_couette_slow_test.cpp.
-// At 10 mm (R1 = 5 l0) the Newtonian profile of Table 4.1 is uniformly about 2 % slow (1.9 %
-// measured at 0.5 s; 0.74 % at 5 mm), and the torque, taken from the fluid's shear stress, follows
-// it (-2.1 %): the tolerances are 3 % and 4 %.
+// At 10 mm (R1 = 5 l0) the Newtonian profile of Table 4.1 is uniformly 2-2.5 % slow (2.48 %
+// measured at 0.4 s, 1.94 % at 0.5 s; 0.74 % at 5 mm), and the torque, taken from the fluid's
+// shear stress, follows it (-2.8 % at 0.4 s): the tolerances are 3.5 % and 4 %. The thin gap
+// (R1 = 50 l0) measures 0.10 % and +0.03 %: tolerances 0.5 % and 1 %.
 
 #include <gtest/gtest.h>
 
@@ -36,8 +37,8 @@ TEST(TaylorCouette, ThinGapIsPlaneCouetteFlow) {
              "--set taylor_couette.outer_radius=0.56 --set taylor_couette.inner_omega=0.1 "
              "--set run.end_time=0.3",
              scratch);
-  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.02);
-  EXPECT_NEAR(torque_ratio(s), 1.0, 0.03);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.005);
+  EXPECT_NEAR(torque_ratio(s), 1.0, 0.01);
   EXPECT_TRUE(std::filesystem::exists(scratch / "run/profiles/taylor_couette.csv"));
   EXPECT_TRUE(std::filesystem::exists(scratch / "run/profiles/taylor_couette_torque.csv"));
 }
@@ -52,10 +53,11 @@ TEST(TaylorCouette, ThesisCellAtTenMillimetresAndTheTorqueScalesWithTheViscosity
   const auto s = run_tc("cases/thesis/taylor_couette.toml", common, full);
   const auto h =
       run_tc("cases/thesis/taylor_couette.toml", common + " --set material.plastic_viscosity=50", half);
-  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.03);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.035);
   EXPECT_NEAR(torque_ratio(s), 1.0, 0.04);
-  EXPECT_LT(h["velocity_profile_rel_l2_error"].get<double>(), 0.03);
+  EXPECT_LT(h["velocity_profile_rel_l2_error"].get<double>(), 0.035);
   EXPECT_NEAR(torque_ratio(h), 1.0, 0.04);
+  // measured 1.7178 / 3.4338 = 0.5002
   EXPECT_NEAR(h["torque_per_length_n_m"].get<double>() / s["torque_per_length_n_m"].get<double>(),
               0.5, 0.01);
 }
