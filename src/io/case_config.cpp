@@ -44,6 +44,10 @@ ImpsParams read_mps(CaseReader& r) {
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
   p.corrected_pressure_gradient =
       r.choice("mps.pressure_gradient", "standard", {"standard", "corrected"}) == "corrected";
+  p.viscous_stress =
+      r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric"}) == "symmetric"
+          ? ImpsParams::ViscousStress::Symmetric
+          : ImpsParams::ViscousStress::Laplacian;
   return p;
 }
 

@@ -153,15 +153,17 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
 }
 
 /// No-slip ghost velocities (after Adami, Hu & Adams 2012, extended linearly through the layers):
-/// a first-layer wall particle s mirrors the fluid at its side, u_s = 2 v_s - u~_s, with u~_s the
+/// a first-layer wall particle s mirrors the fluid at its side, u_s = v_s + V(m_s) - u~_s, with u~_s the
 /// fluid velocity at the mirror image of s across the wall surface; a wall particle of layer k
-/// (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(v_s - u~_s) with s its source.
+/// (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(V(m_s) - u~_s) with s its
+/// source, m_s its mirror point and V the wall's rigid motion (extended through the fluid), i.e.
+/// the velocity relative to the wall, u - V, is continued as an odd function of the depth.
 /// With the walls' own velocity instead, the fluid next to a wall sees the wall's rigid motion as
 /// far as the Laplacian reaches (4 layers) and slips: 17 % on the Taylor-Couette profile at 5 mm.
 template <int D>
 void ImpsSolver<D>::set_ghost_velocities() {
   const double spacing = config_.run.spacing;
-  std::vector<Vec<D>> mirror_gap(particles_.size(), Vec<D>::Zero());  // v_s - u(mirror of s)
+  std::vector<Vec<D>> mirror_gap(particles_.size(), Vec<D>::Zero());  // V(m_s) - u(m_s)
   for_each_index(particles_.size(), [&](std::size_t s) {
     if (particles_.type[s] != ParticleType::Wall || particles_.wall_layer[s] != 0) return;
     const auto& x = particles_.position;
@@ -196,13 +198,54 @@ void ImpsSolver<D>::set_ghost_velocities() {
     Vec<D> at_mirror = mean;
     if (std::abs(moment.determinant()) > 1e-6 * std::pow(moment.trace() / D, D))
       at_mirror += flux * moment.inverse() * (mirror - centroid);
-    mirror_gap[s] = u[s] - at_mirror;
+    // The wall's own velocity at the mirror point, not at s: the no-slip condition is on the
+    // velocity relative to the wall's rigid motion V(x), w = u - V, odd across the surface. For
+    // a translation V(mirror) = V(s); for a rotating cylinder V(s) is omega l0 short of
+    // V(mirror), and taking u[s] made the inner cylinder's ghosts act as a wall turning
+    // slower (the 6.7 % profile error of Table 4.1 at 5 mm, 13.6 % at 10 mm).
+    const int m = particles_.wall_motion[s];
+    const Vec<D> wall_at_mirror =
+        m >= 0 ? motions_[static_cast<std::size_t>(m)].velocity_at(mirror) : u[s];
+    mirror_gap[s] = wall_at_mirror - at_mirror;
   });
   for_each_index(particles_.size(), [&](std::size_t j) {
     if (!is_wall(particles_.type[j])) return;
     const auto s = static_cast<std::size_t>(particles_.pressure_source[j]);
     predicted_velocity_[j] =
         particles_.velocity[j] + (2.0 * particles_.wall_layer[j] + 1.0) * mirror_gap[s];
+  });
+}
+
+/// div(2 mu D) = div(mu grad u) + (grad u)^T grad mu for a divergence-free u: the second term,
+/// which the Laplacian form (3.8) omits, explicitly from u^n (walls with their ghost velocities)
+/// and the viscosity of u^n, u* += dt/rho (grad u)^T grad mu. grad mu is the corrected gradient
+/// over the fluid neighbours only (a wall particle has no effective viscosity of its own).
+template <int D>
+void ImpsSolver<D>::add_viscosity_gradient_term() {
+  const double dt = config_.run.time_step;
+  const auto& x = particles_.position;
+  std::vector<Vec<D>> term(particles_.size(), Vec<D>::Zero());
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] != ParticleType::Fluid) return;
+    const auto grad_u = velocity_gradient(i, x, predicted_velocity_, ops_, search_.neighbors(i),
+                                          &friction_.decoupled());
+    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+    Vec<D> flux = Vec<D>::Zero();
+    for (auto j : search_.neighbors(i)) {
+      if (particles_.type[j] != ParticleType::Fluid) continue;
+      const Vec<D> r = x[j] - x[i];
+      const double r2 = r.squaredNorm();
+      const double w = ops_.kernel().weight(std::sqrt(r2));
+      if (w == 0.0) continue;
+      moment += (w / r2) * r * r.transpose();
+      flux += (w / r2) * (viscosity_[j] - viscosity_[i]) * r;
+    }
+    if (std::abs(moment.determinant()) < 1e-6 * std::pow(moment.trace() / D, D)) return;
+    const Vec<D> grad_mu = moment.inverse() * flux;  // moment is symmetric
+    term[i] = dt / density_[i] * (grad_u.transpose() * grad_mu);
+  });
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] == ParticleType::Fluid) predicted_velocity_[i] += term[i];
   });
 }
 
@@ -221,6 +264,8 @@ void ImpsSolver<D>::solve_viscosity() {
   const auto& solver = config_.viscosity_solver;
   update_viscosity(particles_.velocity);  // lagged: the viscosity of u^n
   set_ghost_velocities();
+  if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
+    add_viscosity_gradient_term();
   stats_.viscosity_iterations = 0;
   for (int k = 0; k < config_.mps.picard_iterations; ++k) {
     if (k > 0) {  // Picard: the viscosity of the last u**, then solve again from u^n
@@ -235,6 +280,8 @@ void ImpsSolver<D>::solve_viscosity() {
         if (particles_.type[i] == ParticleType::Fluid)
           predicted_velocity_[i] = particles_.velocity[i];
       });
+      if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
+        add_viscosity_gradient_term();
     }
     const auto report =
         viscosity_solve_.solve(problem, ops_, solver, particles_, predicted_velocity_);
