@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "io/case_text.hpp"
 
 namespace freshflow::io {
 namespace {
@@ -109,15 +110,17 @@ CaseReader CaseReader::from_file(const std::string& path) {
   if (!file) throw InputError(path, "cannot open the case file");
   std::stringstream content;
   content << file.rdbuf();
-  const std::string text = content.str();
-  if (text.find('\0') != std::string::npos)
-    throw InputError(path, "not a TOML case file (it contains binary data)");
+  return from_text(content.str(), path);
+}
+
+CaseReader CaseReader::from_text(std::string_view text, const std::string& source) {
+  check_case_text(text, source);
   try {
-    return CaseReader(toml::parse(text, path));
+    return CaseReader(toml::parse(text, source));
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw InputError(path, fmt::format("TOML syntax error at line {}, column {}: {}", where.line,
-                                       where.column, e.description()));
+    throw InputError(source, fmt::format("TOML syntax error at line {}, column {}: {}", where.line,
+                                         where.column, e.description()));
   }
 }
 
@@ -127,6 +130,7 @@ void CaseReader::set_override(const std::string& assignment) {
     throw InputError("--set", fmt::format("'{}' is not KEY=VALUE", assignment));
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
+  check_case_text(value, "--set " + key);
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace freshflow::io {
@@ -41,6 +42,10 @@ class CaseReader {
 
   /// Reads a TOML file; an unreadable or malformed file is an InputError naming the file.
   static CaseReader from_file(const std::string& path);
+
+  /// Parses case-file text; `source` names it in messages (the file, or "--set"). This is what
+  /// from_file() does after reading the file, and what the fuzz target feeds (fuzz/).
+  static CaseReader from_text(std::string_view text, const std::string& source);
 
   /// Applies `--set KEY=VALUE` (VALUE a TOML literal, else a string) before reading.
   void set_override(const std::string& assignment);

@@ -78,6 +78,8 @@ INSTANTIATE_TEST_SUITE_P(
                             "ELF\x02\x01\n\x01\x00junk",
                             13),
                 "case.toml"},
+        BadCase{"bracket_then_newline", "[run]\nspacing = 0.01\n[\n", "line 3"},
+        BadCase{"non_ascii_value", "[run]\nspacing = 0.01 \xc3\xa9\n", "line 2, column 16"},
         BadCase{"huge_spacing", "run.spacing=1e300", "column.width"},
         BadCase{"infinite_end_time", "run.end_time=inf", "run.end_time"},
         BadCase{"negative_gravity", "gravity=-9.81", "gravity"},
