@@ -11,6 +11,12 @@ endif()
 
 option(FRESHFLOW_BUILD_TESTS "Build the test suite" ON)
 option(FRESHFLOW_BUILD_BENCH "Build the benchmarks" ON)
+option(FRESHFLOW_FUZZ "Build only the libFuzzer targets under fuzz/ (clang; preset fuzz)" OFF)
+
+if(FRESHFLOW_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)

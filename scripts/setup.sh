@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages freshflow builds with, only those that are missing.
+#   scripts/setup.sh          the gcc build and its tests
+#   scripts/setup.sh fuzz     also clang and its runtime libraries (libFuzzer, ASan, UBSan)
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libtomlplusplus-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
+# libclang-rt-dev is the runtime of Debian's default clang (libclang-rt-14-dev on bookworm).
+[ "${1:-}" = fuzz ] && packages+=(clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
