@@ -35,8 +35,7 @@ std::vector<std::string> set_lines(std::string_view text) {
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     const auto line = text.substr(start, end - start);
-    if (line.substr(0, kPrefix.size()) == kPrefix)
-      out.emplace_back(line.substr(kPrefix.size()));
+    if (line.substr(0, kPrefix.size()) == kPrefix) out.emplace_back(line.substr(kPrefix.size()));
     start = end + 1;
   }
   return out;

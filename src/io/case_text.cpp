@@ -53,8 +53,10 @@ void check_case_text(std::string_view text, const std::string& source) {
       case Where::Comment:
         break;
       case Where::Basic:
-        if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;  // an escape
-        else if (c == '"') where = Where::Code;
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n')
+          ++i;  // an escape
+        else if (c == '"')
+          where = Where::Code;
         break;
       case Where::Literal:
         if (c == '\'') where = Where::Code;
@@ -62,8 +64,7 @@ void check_case_text(std::string_view text, const std::string& source) {
       case Where::MultiBasic:
       case Where::MultiLiteral: {
         const char quote = where == Where::MultiBasic ? '"' : '\'';
-        if (where == Where::MultiBasic && c == '\\' && i + 1 < text.size() &&
-            text[i + 1] != '\n') {
+        if (where == Where::MultiBasic && c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {
           ++i;  // an escape (a line-ending backslash is left to the newline branch)
         } else if (c == quote && i + 2 < text.size() && text[i + 1] == quote &&
                    text[i + 2] == quote) {

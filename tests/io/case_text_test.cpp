@@ -26,7 +26,7 @@ TEST(CaseText, NonAsciiInCommentsIsFine) {
   EXPECT_EQ(refusal("a = \"# not a comment\"  # a comment: é\n"), "");
   EXPECT_EQ(refusal("a = '''\n# still a string'''  # é\n"), "");
   EXPECT_EQ(refusal("a = \"\"\"x\"\"\"\"\"  # é\n"), "");  // two quotes of content at the end
-  EXPECT_EQ(refusal("a = \"\\\"\"  # é\n"), "");                // an escaped quote
+  EXPECT_EQ(refusal("a = \"\\\"\"  # é\n"), "");           // an escaped quote
 }
 
 TEST(CaseText, NonAsciiOutsideCommentsIsRefusedWithLineAndColumn) {
