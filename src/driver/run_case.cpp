@@ -211,6 +211,11 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
       out.log(
           fmt::format("the last good checkpoint is {}: freshflow run --resume {} continues from it",
                       kept.back().filename().string(), dir.string()));
+    else
+      out.log(
+          fmt::format("no checkpoint was due before the failure (run.checkpoint_interval = "
+                      "{:g} s): freshflow run --resume {} starts again from the beginning",
+                      config.run.checkpoint_interval, dir.string()));
     throw;
   }
   summary.wall_time_s = wall_time();

@@ -136,7 +136,9 @@ void RunOutputs<D>::finish(const RunSummary& summary, const StepView<D>& view,
                     view.time, summary.wall_time_s));
   } else if (end == RunEnd::Failed) {
     log(fmt::format("failed: {}", message));
-    log(fmt::format("the last good snapshot, checkpoint and summary.json are in {}",
+    log(
+        fmt::format("the outputs of the last good step (summary.json, timeseries.csv, the last "
+                    "snapshot) are in {}",
                     dir_.string()));
   } else {
     log(message);

@@ -86,20 +86,46 @@ void ImpsSolver<D>::restore(ImpsState<D> state) {
 }
 
 template <int D>
-void ImpsSolver<D>::fail(const std::string& what, std::size_t particle) const {
+void ImpsSolver<D>::fail(const std::string& what, std::size_t particle, const char* which,
+                         const std::string& hint) const {
   const auto& x = particles_.position[particle];
   std::string where;
   for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", x[a]);
-  throw RunError(fmt::format("{} at step {} (t = {:.6g} s), particle {} at ({}) m", what, step_ + 1,
-                             time_, particle, where));
+  throw RunError(fmt::format("{} in step {} (t = {:.6g} to {:.6g} s), {} {} at ({}) m{}", what,
+                             step_ + 1, time_, time_ + config_.run.time_step, which, particle,
+                             where, hint.empty() ? "" : "; " + hint));
+}
+
+template <int D>
+std::size_t ImpsSolver<D>::fastest_particle() const {
+  std::size_t fastest = 0;
+  double speed = -1.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double s = particles_.velocity[i].norm();
+    if (particles_.type[i] == ParticleType::Fluid && (s > speed || !std::isfinite(s)))
+      fastest = i, speed = std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
+    if (std::isinf(speed)) break;
+  }
+  return fastest;
+}
+
+template <int D>
+void ImpsSolver<D>::fail_outside(std::size_t particle, const char* stage) const {
+  if (!particles_.position[particle].allFinite())
+    fail(fmt::format("a particle's position became non-finite ({})", stage), particle);
+  const auto& box = search_.domain();
+  std::string bounds;
+  for (int a = 0; a < D; ++a)
+    bounds += fmt::format("{}[{:.6g}, {:.6g})", a ? " x " : "", box.lo[a], box.hi[a]);
+  fail(fmt::format("a particle left the domain {} m ({})", bounds, stage), particle, "particle",
+       fmt::format("a time step too long for the flow (run.time_step = {:g} s) does this",
+                   config_.run.time_step));
 }
 
 template <int D>
 void ImpsSolver<D>::find_neighbors(const std::vector<Vec<D>>& x, const char* stage) {
   const auto start = std::chrono::steady_clock::now();
-  if (auto escaped = search_.build(x, needs_neighbors_)) {
-    fail(fmt::format("a particle left the domain or became non-finite ({})", stage), *escaped);
-  }
+  if (auto escaped = search_.build(x, needs_neighbors_)) fail_outside(*escaped, stage);
   stats_.neighbor_seconds += seconds_since(start);
 }
 
@@ -232,13 +258,12 @@ void ImpsSolver<D>::solve_viscosity() {
     stats_.viscosity_iterations += report.iterations;
     ++stats_.picard_iterations;
     if (!report.converged) {
-      throw RunError(
-          fmt::format("the viscosity solve did not converge at step {} (t = {:.6g} s): relative "
-                      "residual {:.3g} "
-                      "after {} iterations (solver.viscosity.tolerance = {:g}, "
-                      "solver.viscosity.max_iterations = {})",
-                      step_ + 1, time_, report.relative_residual, report.iterations,
-                      solver.tolerance, solver.max_iterations));
+      fail(fmt::format("the viscosity solve did not converge (relative residual {:.3g} after {} "
+                       "iterations; solver.viscosity.tolerance = {:g}, "
+                       "solver.viscosity.max_iterations = {})",
+                       report.relative_residual, report.iterations, solver.tolerance,
+                       solver.max_iterations),
+           fastest_particle(), "fastest particle");
     }
   }
   if (!motions_.empty()) {
@@ -305,12 +330,12 @@ void ImpsSolver<D>::solve_pressure() {
   stats_.pressure_residual = report.relative_residual;
   stats_.pressure_unknowns = poisson_.unknowns();
   if (!report.converged) {
-    throw RunError(fmt::format(
-        "the pressure solve did not converge at step {} (t = {:.6g} s): relative residual {:.3g} "
-        "after {} iterations (solver.pressure.tolerance = {:g}, solver.pressure.max_iterations = "
-        "{})",
-        step_ + 1, time_, report.relative_residual, report.iterations, solver.tolerance,
-        solver.max_iterations));
+    fail(fmt::format("the pressure solve did not converge (relative residual {:.3g} after {} "
+                     "iterations; solver.pressure.tolerance = {:g}, "
+                     "solver.pressure.max_iterations = {})",
+                     report.relative_residual, report.iterations, solver.tolerance,
+                     solver.max_iterations),
+         fastest_particle(), "fastest particle");
   }
   // A closed domain's pressure level is arbitrary (fixed at its reference particle): no clamp.
   if (config_.mps.clamp_negative_pressure && !pressure_reference_)
@@ -341,6 +366,10 @@ void ImpsSolver<D>::check_state() const {
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     if (!particles_.velocity[i].allFinite() || !std::isfinite(particles_.pressure[i]))
       fail("a non-finite velocity or pressure appeared", i);
+    // Here too, not only at the next step's neighbour search, so that the last step is checked
+    // and the step that moved the particle out is the one named.
+    if (!particles_.position[i].allFinite() || !search_.domain().contains(particles_.position[i]))
+      fail_outside(i, "end of step");
   }
 }
 

@@ -90,7 +90,14 @@ class ImpsSolver {
   void correct();                                              // stage 7
   void check_state() const;
   void set_particle_constants();  // density_, needs_neighbors_ from type and material
-  [[noreturn]] void fail(const std::string& what, std::size_t particle) const;
+  /// Throws RunError: what, in which step (and its times), which particle and where it is
+  /// (`which` says how the particle was chosen: "particle", "fastest particle"), then `hint`.
+  [[noreturn]] void fail(const std::string& what, std::size_t particle,
+                         const char* which = "particle", const std::string& hint = "") const;
+  /// The fluid particle of the largest (or a non-finite) speed: where a failed solve is named.
+  std::size_t fastest_particle() const;
+  /// fail() for a particle outside the neighbour search's domain box or at a non-finite place.
+  [[noreturn]] void fail_outside(std::size_t particle, const char* stage) const;
 
   ImpsConfig config_;
   Particles<D> particles_;
