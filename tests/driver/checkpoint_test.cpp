@@ -6,13 +6,10 @@
 
 #include "driver/checkpoint.hpp"
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include <chrono>
-#include <thread>
-
+#include "driver/resume_support.hpp"
 #include "support/cli.hpp"
 
 namespace freshflow {
@@ -60,69 +57,21 @@ fs::path reference_run(const ScratchDir& scratch) {
   return dir;
 }
 
-/// Starts `freshflow run CASE --out DIR` in the background (fork + exec, so that the test can
-/// signal the program itself, not a shell), its output in DIR.log.
+/// Starts `freshflow run CASE --out DIR` (0.5 s, checkpoints every 0.1 s, 1 thread) in the
+/// background, its output in DIR.log.
 pid_t spawn_run(const fs::path& dir, const std::string& path) {
-  const std::string log = dir.string() + ".log";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    ::execl(FRESHFLOW_BINARY, FRESHFLOW_BINARY, "run", path.c_str(), "--set", "run.end_time=0.5",
-            "--set", "run.checkpoint_interval=0.1", "--threads", "1", "--out", dir.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-
-/// Waits until the run has written its first checkpoint; false if it ended before.
-bool wait_for_checkpoint(const fs::path& dir, pid_t pid) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (!checkpoint_files(dir).empty()) return true;
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return false;
+  return testing::spawn_freshflow(
+      {"run", path, "--set", "run.end_time=0.5", "--set", "run.checkpoint_interval=0.1",
+       "--threads", "1", "--out", dir.string()},
+      dir.string() + ".log");
 }
 
 Checkpoint<2> read_checkpoint(const fs::path& p) {
-  return decode_checkpoint<2>(slurp(p));
+  return testing::read_checkpoint<2>(p);
 }
 
-/// Every output of `run` matches the reference byte for byte: timeseries.csv, the .pvd, every
-/// snapshot, and the final checkpoint's particle arrays.
 void expect_same_run(const fs::path& reference, const fs::path& run) {
-  EXPECT_EQ(slurp(run / "timeseries.csv"), slurp(reference / "timeseries.csv"));
-  EXPECT_EQ(slurp(run / "particles.pvd"), slurp(reference / "particles.pvd"));
-  std::size_t snapshots = 0;
-  for (const auto& e : fs::directory_iterator(reference / "vtk")) {
-    ++snapshots;
-    EXPECT_EQ(slurp(run / "vtk" / e.path().filename()), slurp(e.path())) << e.path().filename();
-  }
-  EXPECT_EQ(std::distance(fs::directory_iterator(run / "vtk"), fs::directory_iterator{}),
-            static_cast<std::ptrdiff_t>(snapshots));
-  auto a = read_checkpoint(checkpoint_files(reference).back());
-  auto b = read_checkpoint(checkpoint_files(run).back());
-  EXPECT_EQ(a.solver.step, b.solver.step);
-  EXPECT_EQ(a.solver.time, b.solver.time);
-  EXPECT_EQ(encode_checkpoint(a).size(), encode_checkpoint(b).size());
-  a.solver.particles.for_each_field([&](std::string_view name, auto& field, FieldRole) {
-    b.solver.particles.for_each_field([&](std::string_view other, auto& field_b, FieldRole) {
-      if constexpr (std::is_same_v<decltype(field), decltype(field_b)>)
-        if (name == other) EXPECT_TRUE(field == field_b) << name;
-    });
-  });
-  const auto sa = testing::read_json(reference / "summary.json");
-  const auto sb = testing::read_json(run / "summary.json");
-  EXPECT_EQ(sb["status"], "finished");
-  EXPECT_EQ(sa["steps"], sb["steps"]);
-  EXPECT_EQ(sa["simulated_time_s"], sb["simulated_time_s"]);
-  EXPECT_EQ(sa["bottom_pressure_pa"], sb["bottom_pressure_pa"]);
-  EXPECT_EQ(sa["max_drift_m"], sb["max_drift_m"]);
+  testing::expect_same_run<2>(reference, run, {"bottom_pressure_pa", "max_drift_m"});
 }
 
 testing::CliResult resume(const fs::path& dir, const ScratchDir& scratch) {
@@ -134,11 +83,8 @@ TEST(Checkpoint, KilledRunResumesBitIdentical) {
   const auto reference = reference_run(scratch);
   const auto run = scratch / "killed";
   const pid_t pid = spawn_run(run, case_path(scratch));
-  ASSERT_TRUE(wait_for_checkpoint(run, pid)) << slurp(run.string() + ".log");
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_TRUE(testing::wait_for_checkpoint(run, pid)) << slurp(run.string() + ".log");
+  ASSERT_TRUE(testing::kill_hard(pid));
   ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before it was killed";
 
   const auto r = resume(run, scratch);
@@ -152,7 +98,7 @@ void expect_interrupt(int signal, int code, const std::string& name) {
   ScratchDir scratch("ckpt_" + name);
   const auto run = scratch / "interrupted";
   const pid_t pid = spawn_run(run, case_path(scratch));
-  ASSERT_TRUE(wait_for_checkpoint(run, pid));
+  ASSERT_TRUE(testing::wait_for_checkpoint(run, pid));
   ::kill(pid, signal);
   int status = 0;
   ::waitpid(pid, &status, 0);
