@@ -14,6 +14,7 @@ option(FRESHFLOW_BUILD_BENCH "Build the benchmarks" ON)
 option(FRESHFLOW_FUZZ "Build only the libFuzzer targets under fuzz/ (clang; preset fuzz)" OFF)
 
 if(FRESHFLOW_FUZZ)
+  enable_testing()
   add_subdirectory(fuzz)
   return()
 endif()

@@ -29,8 +29,8 @@ target_link_libraries(case_reader_fuzz PRIVATE Eigen3::Eigen fmt::fmt)
 # `ctest --test-dir build-fuzz -L fuzz`: the fuzzer for FRESHFLOW_FUZZ_SECONDS (default 60) from
 # the seed corpus; any finding fails it. Only this tree has it: the default run never sees it.
 set(FRESHFLOW_FUZZ_SECONDS 60 CACHE STRING "How long the ctest fuzz run lasts (s)")
-enable_testing()
 add_test(NAME fuzz.case_reader
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:case_reader_fuzz>
                  ${FRESHFLOW_FUZZ_SECONDS})
-set_tests_properties(fuzz.case_reader PROPERTIES LABELS fuzz TIMEOUT 3600)
+math(EXPR FUZZ_TIMEOUT "${FRESHFLOW_FUZZ_SECONDS} + 600")  # + loading the corpus, margin
+set_tests_properties(fuzz.case_reader PROPERTIES LABELS fuzz TIMEOUT ${FUZZ_TIMEOUT})

@@ -9,4 +9,4 @@ seconds=${1:-60}
 scripts/setup.sh fuzz
 cmake --preset fuzz -DFRESHFLOW_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
-ctest --preset fuzz --output-on-failure -V
+ctest --preset fuzz --output-on-failure --no-tests=error -V
