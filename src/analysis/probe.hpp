@@ -43,6 +43,8 @@ class Probe {
   virtual void summarize(nlohmann::json& summary) const = 0;
   /// Writes this probe's profiles (CSV) into `dir` at the end of the run.
   virtual void write_profiles(const std::filesystem::path& /*dir*/) const {}
+  /// What the user should be warned of, as the run stands (summary.json `warnings`, log.txt).
+  virtual std::vector<std::string> warnings() const { return {}; }
   /// Writes everything the next after_step() reads (averaging windows, reference positions,
   /// the current values) for a checkpoint; restore() reads it back in the same order, so a
   /// resumed run continues as if it had never stopped (docs/checkpoints.md).

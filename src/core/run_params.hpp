@@ -6,10 +6,10 @@
 namespace freshflow {
 
 struct RunParams {
-  std::string method = "imps";  ///< "imps" (WCSPH comes with its own issue)
+  std::string method = "imps";  ///< "imps" | "wcsph"
   int dimension = 2;
   double spacing = 0.01;         ///< l0 (m)
-  double time_step = 1e-3;       ///< s; I-MPS: the fixed step
+  double time_step = 1e-3;       ///< s; I-MPS: the fixed step; WCSPH: its upper bound
   double end_time = 1.0;         ///< s
   double output_interval = 0.1;  ///< s between particle snapshots
   double checkpoint_interval = 1.0;

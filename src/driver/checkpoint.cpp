@@ -22,7 +22,7 @@ void put_summary(io::ByteWriter& w, const RunSummary& s) {
   w.put(s.pressure_iterations_total), w.put(s.pressure_iterations_max);
   w.put(s.viscosity_iterations_total);
   w.put(s.neighbor_seconds), w.put(s.viscosity_seconds), w.put(s.pressure_seconds);
-  w.put(s.other_seconds), w.put(s.wall_time_s), w.put(s.warnings);
+  w.put(s.other_seconds), w.put(s.wall_time_s), w.put(s.warnings), w.put(s.time_step_min);
 }
 
 void get_summary(io::ByteReader& r, RunSummary& s) {
@@ -30,7 +30,7 @@ void get_summary(io::ByteReader& r, RunSummary& s) {
   r.get(s.pressure_iterations_total), r.get(s.pressure_iterations_max);
   r.get(s.viscosity_iterations_total);
   r.get(s.neighbor_seconds), r.get(s.viscosity_seconds), r.get(s.pressure_seconds);
-  r.get(s.other_seconds), r.get(s.wall_time_s), r.get(s.warnings);
+  r.get(s.other_seconds), r.get(s.wall_time_s), r.get(s.warnings), r.get(s.time_step_min);
 }
 
 /// The fixed-size header in front of the payload.
@@ -73,7 +73,7 @@ std::string encode_checkpoint(Checkpoint<D>& c) {
     w.put(static_cast<std::uint32_t>(sizeof(array[0])));
     w.put(array);
   });
-  w.put(c.solver.pressure_offset), w.put(c.solver.pressure_reference);
+  w.put(c.solver.pressure_offset), w.put(c.solver.pressure_reference), w.put(c.solver.density);
   w.put(c.probes);
   put_summary(w, c.summary);
   w.put(c.outputs.timeseries_bytes), w.put(c.outputs.snapshots);
@@ -127,9 +127,11 @@ Checkpoint<D> decode_checkpoint(std::string_view bytes) {
     if (array.size() != h.particles)
       throw std::runtime_error(fmt::format("field '{}' has the wrong length", name));
   });
-  r.get(c.solver.pressure_offset), r.get(c.solver.pressure_reference);
+  r.get(c.solver.pressure_offset), r.get(c.solver.pressure_reference), r.get(c.solver.density);
   if (c.solver.pressure_offset.size() != h.particles)
     throw std::runtime_error("pressure offsets have the wrong length");
+  if (!c.solver.density.empty() && c.solver.density.size() != h.particles)
+    throw std::runtime_error("the density field has the wrong length");
   r.get(c.probes);
   get_summary(r, c.summary);
   r.get(c.outputs.timeseries_bytes), r.get(c.outputs.snapshots);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,9 +17,10 @@
 #include "core/parallel.hpp"
 #include "driver/checkpoint.hpp"
 #include "driver/interrupt.hpp"
+#include "driver/make_stepper.hpp"
+#include "driver/run_schedule.hpp"
 #include "driver/run_outputs.hpp"
 #include "io/case_config.hpp"
-#include "solvers/mps/imps_solver.hpp"
 
 namespace freshflow {
 namespace fs = std::filesystem;
@@ -41,8 +43,7 @@ CouetteCell couette_cell(const TaylorCouetteParams& p, const Material& m) {
 
 template <int D>
 BuiltCase<D> build_case(const io::CaseConfig& config) {
-  const int layers =
-      wall_layers_for(std::max(config.mps.number_density_radius, config.mps.laplacian_radius));
+  const int layers = wall_layers_for_method(config);
   BuiltCase<D> built;
   built.run = config.run;
   if (const auto* column = std::get_if<ColumnParams>(&config.geometry)) {
@@ -90,7 +91,7 @@ void clear_for_restart(const fs::path& dir) {
 }
 
 template <int D>
-Checkpoint<D> make_checkpoint(const ImpsSolver<D>& solver,
+Checkpoint<D> make_checkpoint(const Stepper<D>& solver,
                               const std::vector<std::unique_ptr<Probe<D>>>& probes,
                               RunSummary summary, RunOutputs<D>& out) {
   Checkpoint<D> c{solver.state(), {}, std::move(summary), out.checkpoint_state(), thread_count()};
@@ -105,12 +106,8 @@ Checkpoint<D> make_checkpoint(const ImpsSolver<D>& solver,
 template <int D>
 int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::CaseConfig& config) {
   BuiltCase<D> built = build_case<D>(config);  // geometry errors come before any output
-  ImpsSolver<D> solver(ImpsConfig{built.run,
-                                  config.mps,
-                                  {config.material},
-                                  config.viscosity_solver,
-                                  config.pressure_solver},
-                       std::move(built.particles));
+  auto stepper = make_stepper<D>(config, built.run, std::move(built.particles), built.probes);
+  Stepper<D>& solver = *stepper;
 
   const bool resuming = !options.resume_dir.empty();
   std::optional<Checkpoint<D>> checkpoint;
@@ -129,20 +126,18 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
                       config.run.method, config.geometry_kind));
   const auto& p = solver.particles();
   out.log(
-      fmt::format("particles {} (fluid {}, wall {}, dummy wall {}) | spacing {:g} m | dt {:g} s | "
-                  "n0 {:.6g} | threads {}",
+      fmt::format("particles {} (fluid {}, wall {}, dummy wall {}) | spacing {:g} m | dt {}{:g} s | "
+                  "{} | threads {}",
                   p.size(), p.count(ParticleType::Fluid), p.count(ParticleType::Wall),
-                  p.count(ParticleType::DummyWall), config.run.spacing, config.run.time_step,
-                  solver.operators().n0(), thread_count()));
+                  p.count(ParticleType::DummyWall), config.run.spacing,
+                  solver.adaptive() ? "<= " : "", config.run.time_step, solver.describe(),
+                  thread_count()));
 
-  const double dt = config.run.time_step;
-  const long total_steps = std::lround(config.run.end_time / dt);
-  const long output_every = std::max(1L, std::lround(config.run.output_interval / dt));
-  const long checkpoint_every = std::max(1L, std::lround(config.run.checkpoint_interval / dt));
+  const RunSchedule schedule(config.run, solver.adaptive());
   auto view = [&] {
-    return StepView<D>{
-        solver.particles(),  solver.time(),      solver.step_index(), dt,
-        config.run.end_time, config.run.spacing, solver.stats(),      solver.wall_reactions()};
+    return StepView<D>{solver.particles(),  solver.time(),      solver.step_index(),
+                       solver.time_step(),  config.run.end_time, config.run.spacing,
+                       solver.stats(),      solver.wall_reactions()};
   };
   RunSummary summary;
   if (checkpoint) {
@@ -167,11 +162,33 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
     out.start(built.probes, solver.particles());
   }
 
+  summary.adaptive_step = solver.adaptive();
+  // Warnings of the method and the probes (WCSPH's applicability, thesis (3.34)): logged when
+  // they first appear, listed in summary.json with the run's own.
+  std::vector<std::string> logged;
+  auto current_warnings = [&] {
+    auto all = solver.warnings();
+    for (const auto& probe : built.probes)
+      for (auto& w : probe->warnings()) all.push_back(std::move(w));
+    for (const auto& w : all)
+      if (std::find(logged.begin(), logged.end(), w) == logged.end()) {
+        out.log("warning: " + w);
+        logged.push_back(w);
+      }
+    return all;
+  };
+  current_warnings();
   const double wall_before = summary.wall_time_s;  // earlier sessions' wall time
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall_time = [&] {
     return wall_before +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  auto finish = [&](RunEnd end, const std::string& message) {
+    summary.wall_time_s = wall_time();
+    RunSummary s = summary;
+    for (auto& w : current_warnings()) s.warnings.push_back(std::move(w));
+    out.finish(s, view(), built.probes, thread_count(), end, message);
   };
   fs::path last_checkpoint;
   auto save_checkpoint = [&] {
@@ -182,30 +199,27 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
   };
   InterruptGuard interrupts;
   try {
-    while (solver.step_index() < total_steps) {
-      solver.step();
+    while (!schedule.done(solver.step_index(), solver.time())) {
+      solver.step(schedule.target(solver.time()));
       for (auto& probe : built.probes) probe->after_step(view());
       summary.add(solver.stats());
       out.step(view(), built.probes);
       const long step = solver.step_index();
-      if (step % output_every == 0 || step == total_steps)
-        out.snapshot(solver.time(), solver.particles());
+      const double time = solver.time();
+      if (schedule.output_due(step, time)) out.snapshot(time, solver.particles());
       const int signal = InterruptGuard::pending();
-      if (step % checkpoint_every == 0 || step == total_steps || signal) save_checkpoint();
-      if (signal && step < total_steps) {
-        summary.wall_time_s = wall_time();
-        out.finish(summary, view(), built.probes, thread_count(), RunEnd::Interrupted,
-                   fmt::format(
-                       "interrupted by {} at step {} (t = {:.9g} s), checkpoint {} written: resume "
-                       "with  freshflow run --resume {}",
-                       signal_name(signal), step, solver.time(),
-                       last_checkpoint.filename().string(), dir.string()));
+      if (schedule.checkpoint_due(step, time) || signal) save_checkpoint();
+      if (signal && !schedule.done(step, time)) {
+        finish(RunEnd::Interrupted,
+               fmt::format("interrupted by {} at step {} (t = {:.9g} s), checkpoint {} written: "
+                           "resume with  freshflow run --resume {}",
+                           signal_name(signal), step, time, last_checkpoint.filename().string(),
+                           dir.string()));
         return interrupt_exit_code(signal);
       }
     }
   } catch (const RunError& e) {
-    summary.wall_time_s = wall_time();
-    out.finish(summary, view(), built.probes, thread_count(), RunEnd::Failed, e.what());
+    finish(RunEnd::Failed, e.what());
     const auto kept = checkpoint_files(dir);
     if (!kept.empty())
       out.log(
@@ -213,8 +227,7 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
                       kept.back().filename().string(), dir.string()));
     throw;
   }
-  summary.wall_time_s = wall_time();
-  out.finish(summary, view(), built.probes, thread_count(), RunEnd::Finished, "");
+  finish(RunEnd::Finished, "");
   return kExitOk;
 }
 

@@ -19,6 +19,7 @@ void RunSummary::add(const StepStats& s) {
   viscosity_seconds += s.viscosity_seconds;
   pressure_seconds += s.pressure_seconds;
   other_seconds += s.other_seconds;
+  if (s.time_step > 0.0) time_step_min = std::min(time_step_min, s.time_step);
 }
 
 template <int D>
@@ -110,6 +111,10 @@ void RunOutputs<D>::finish(const RunSummary& summary, const StepView<D>& view,
   j["fluid_particles"] = p.count(ParticleType::Fluid);
   j["steps"] = summary.steps;
   j["time_step_s"] = view.time_step;
+  if (summary.adaptive_step) {  // WCSPH: the mean step over the whole run, and the smallest
+    j["time_step_s"] = summary.steps ? view.time / static_cast<double>(summary.steps) : view.time_step;
+    j["time_step_min_s"] = summary.steps ? summary.time_step_min : view.time_step;
+  }
   j["simulated_time_s"] = view.time;
   j["wall_time_s"] = summary.wall_time_s;
   j["threads"] = threads;

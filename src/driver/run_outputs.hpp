@@ -29,6 +29,8 @@ struct RunSummary {
          other_seconds = 0.0;
   double wall_time_s = 0.0;
   std::vector<std::string> warnings;
+  double time_step_min = std::numeric_limits<double>::infinity();  ///< smallest step taken
+  bool adaptive_step = false;  ///< WCSPH: time_step_s is the mean step, with time_step_min_s
 
   void add(const StepStats& s);
 };

@@ -11,7 +11,7 @@ namespace {
 
 RunParams read_run(CaseReader& r) {
   RunParams p;
-  p.method = r.choice("run.method", "imps", {"imps"});
+  p.method = r.choice("run.method", "imps", {"imps", "wcsph"});
   p.dimension = static_cast<int>(r.integer("run.dimension", 2, 2, 3));
   p.spacing = r.real("run.spacing", Limits::positive(), "m");
   p.time_step = r.real("run.time_step", Limits::positive(), "s");
@@ -42,6 +42,26 @@ ImpsParams read_mps(CaseReader& r) {
   p.density_relaxation =
       r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
+  return p;
+}
+
+/// `sph.*`: the WCSPH method's parameters (solvers/sph/sph_params.hpp; docs/wcsph.md).
+SphParams read_sph(CaseReader& r) {
+  SphParams p;
+  p.smoothing_length =
+      r.real("sph.smoothing_length", p.smoothing_length, Limits::between(1.0, 2.0), "spacings");
+  p.gamma = r.real("sph.gamma", p.gamma, Limits::above_up_to(1.0, 100.0), "");
+  p.sound_speed = r.real("sph.sound_speed", p.sound_speed, Limits::non_negative(), "m/s");
+  p.cfl = r.real("sph.cfl", p.cfl, Limits::above_up_to(0.0, 1.0), "");
+  p.viscous_number = r.real("sph.viscous_number", p.viscous_number, Limits::above_up_to(0.0, 1.0), "");
+  p.shepard_interval =
+      static_cast<int>(r.integer("sph.shepard_interval", p.shepard_interval, 0, 1000000));
+  p.wall_strength = r.real("sph.wall_strength", p.wall_strength, Limits::non_negative(), "m2/s2");
+  p.wall_cutoff = r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
+  p.wall_p1 = r.real("sph.wall_exponent_near", p.wall_p1, Limits::above_up_to(1.0, 100.0), "");
+  p.wall_p2 = r.real("sph.wall_exponent_far", p.wall_p2, Limits::above_up_to(0.0, p.wall_p1), "");
+  p.wall_pressure = r.boolean("sph.wall_pressure", p.wall_pressure);
+  p.viscosity_cap = r.real("sph.viscosity_cap", p.viscosity_cap, Limits::non_negative(), "Pa s");
   return p;
 }
 
@@ -172,6 +192,7 @@ CaseConfig read_case(CaseReader& reader) {
   c.run = read_run(reader);
   c.material = read_material(reader);
   c.mps = read_mps(reader);
+  c.sph = read_sph(reader);
   c.viscosity_solver = read_solver(reader, "solver.viscosity", "cg");
   c.mps.picard_iterations =
       static_cast<int>(reader.integer("solver.viscosity.picard_iterations", 1, 1, 100));

@@ -13,6 +13,7 @@
 #include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
 #include "solvers/mps/imps_params.hpp"
+#include "solvers/sph/sph_params.hpp"
 
 namespace freshflow::io {
 
@@ -22,6 +23,7 @@ struct CaseConfig {
   RunParams run;
   Material material;
   ImpsParams mps;
+  SphParams sph;
   linalg::SparseSolverParams viscosity_solver;
   linalg::SparseSolverParams pressure_solver;
   GeometryParams geometry;

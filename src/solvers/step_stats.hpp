@@ -16,6 +16,8 @@ struct StepStats {
   double density_ratio_min = std::numeric_limits<double>::infinity();
   double density_ratio_max = -std::numeric_limits<double>::infinity();
   double max_speed = 0.0;
+  /// The step taken (s): I-MPS's fixed one, WCSPH's adaptive one.
+  double time_step = 0.0;
   /// Seconds spent per stage in this step.
   double neighbor_seconds = 0.0;
   double viscosity_seconds = 0.0;

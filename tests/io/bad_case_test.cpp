@@ -97,7 +97,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "solver.pressure.preconditioner"},
         BadCase{"unknown_section", "pipe.diameter=0.1", "pipe.diameter"},
         BadCase{"time_step_beyond_end", "run.time_step=1", "run.time_step"},
-        BadCase{"method_not_built", "run.method=wcsph", "run.method"}),
+        BadCase{"unknown_method", "run.method=isph", "run.method"},
+        BadCase{"smoothing_length_too_small", "sph.smoothing_length=0.9", "sph.smoothing_length"},
+        BadCase{"smoothing_length_too_large", "sph.smoothing_length=2.5", "sph.smoothing_length"},
+        BadCase{"tait_gamma_one", "sph.gamma=1", "sph.gamma"},
+        BadCase{"tait_gamma_below_one", "sph.gamma=0.5", "sph.gamma"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(BadCase, UnreadableFileIsNamed) {

@@ -70,7 +70,7 @@ template <int D>
 ImpsState<D> ImpsSolver<D>::state() const {
   const std::int64_t reference =
       pressure_reference_ ? static_cast<std::int64_t>(*pressure_reference_) : -1;
-  return {particles_, time_, step_, pressure_offset_, reference};
+  return {particles_, time_, step_, pressure_offset_, reference, {}};
 }
 
 template <int D>

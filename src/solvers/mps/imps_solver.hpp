@@ -26,6 +26,7 @@
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/pressure_poisson.hpp"
+#include "solvers/solver_state.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -39,18 +40,12 @@ struct ImpsConfig {
   linalg::SparseSolverParams pressure_solver;
 };
 
-/// What a run has made of the solver beyond its configuration and initial geometry: the
-/// whole state that the next step reads, as a checkpoint stores it (docs/checkpoints.md).
-/// The pressures in `particles` are the pressure solve's warm start; the viscosity and shear
-/// rate are recomputed from u^n at the start of every step, and so are not part of it.
+/// The I-MPS part of the shared solver state (solvers/solver_state.hpp): particles, time, step,
+/// the dummy walls' pressure offsets and the reference particle. The pressures in `particles`
+/// are the pressure solve's warm start; the viscosity and shear rate are recomputed from u^n at
+/// the start of every step, and so are not part of it.
 template <int D>
-struct ImpsState {
-  Particles<D> particles;  ///< in the solver's (cell-sorted) order
-  double time = 0.0;
-  long step = 0;
-  std::vector<double> pressure_offset;   ///< from the initial geometry: stored, walls move
-  std::int64_t pressure_reference = -1;  ///< the closed domain's Dirichlet particle, -1 none
-};
+using ImpsState = SolverState<D>;
 
 template <int D>
 class ImpsSolver {

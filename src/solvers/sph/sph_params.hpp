@@ -1,0 +1,34 @@
+#pragma once
+// Parameters of the WCSPH method (case-file section `sph`; docs/wcsph.md lists every key).
+
+namespace freshflow {
+
+struct SphParams {
+  /// h in spacings (`sph.smoothing_length`, 1.0-2.0); the kernel reaches 2h.
+  double smoothing_length = 1.3;
+  /// Tait exponent gamma of (3.9) (`sph.gamma`, > 1).
+  double gamma = 7.0;
+  /// c0 (m/s, `sph.sound_speed`); 0: thesis (3.31), sqrt(200 g L) with the case's L.
+  double sound_speed = 0.0;
+  /// C_cfl of (3.26) (`sph.cfl`).
+  double cfl = 0.1;
+  /// C_v of the viscous limit dt <= C_v h^2 rho / mu (`sph.viscous_number`).
+  double viscous_number = 0.125;
+  /// Steps between Shepard density filters (`sph.shepard_interval`; 0: never).
+  int shepard_interval = 30;
+  /// Monaghan's repulsive wall: D (m2/s2, `sph.wall_strength`; 0: c0^2 / 40, i.e. 5 g L with
+  /// (3.31)'s c0), r0 in spacings (`sph.wall_cutoff`), exponents p1, p2
+  /// (`sph.wall_exponent_near`, `sph.wall_exponent_far`).
+  double wall_strength = 0.0;
+  double wall_cutoff = 1.0;
+  double wall_p1 = 12.0;
+  double wall_p2 = 4.0;
+  /// Whether wall particles also enter the pressure gradient (3.12), with the pressure and
+  /// density of the fluid particle they act on (`sph.wall_pressure`).
+  bool wall_pressure = false;
+  /// Largest effective viscosity (Pa s, `sph.viscosity_cap`; 0: no cap). It caps only the
+  /// regularized yield part: a particle's viscosity is min(mu_eff, max(cap, mu_plastic)).
+  double viscosity_cap = 0.0;
+};
+
+}  // namespace freshflow

@@ -1,0 +1,98 @@
+#pragma once
+// The weakly compressible SPH time step (thesis 3.2; SPEC.md section 3), as named stages:
+//   1. moving walls take their velocity; neighbours of x^n within 2h;
+//   2. every `sph.shepard_interval` steps the Shepard filter resets rho (thesis 3.3);
+//   3. pressure from the Tait EOS (3.9);
+//   4. velocity gradient, shear rate (3.16) and effective viscosity from the rheology law;
+//      density rate by the continuity equation (3.4), walls included;
+//   5. acceleration: gravity, symmetric pressure gradient (3.12) among fluid particles, viscous
+//      term (3.6) with fluid and wall particles, Monaghan's wall repulsion;
+//   6. the step: (3.26)-(3.28) with the viscous limit and `run.time_step` as upper bound,
+//      clipped to land on the driver's next event;
+//   7. symplectic Euler: u += dt a, x += dt u, rho += dt drho/dt; walls follow their motion.
+// Walls are one layer of repulsive particles (the builders' first layer; the method builds
+// no dummy layers). docs/wcsph.md has the choices and the results.
+
+#include <string>
+#include <vector>
+
+#include "cases/case_particles.hpp"
+#include "core/neighbor_search.hpp"
+#include "core/run_params.hpp"
+#include "models/material.hpp"
+#include "solvers/sph/cubic_spline.hpp"
+#include "solvers/sph/repulsive_wall.hpp"
+#include "solvers/sph/sph_params.hpp"
+#include "solvers/sph/tait_eos.hpp"
+#include "solvers/stepper.hpp"
+
+namespace freshflow {
+
+struct WcsphConfig {
+  RunParams run;
+  SphParams sph;
+  std::vector<Material> materials;
+  double sound_speed = 0.0;  ///< c0 (m/s), resolved (sph.sound_speed or thesis (3.31))
+};
+
+template <int D>
+class WcsphSolver final : public Stepper<D> {
+ public:
+  WcsphSolver(WcsphConfig config, CaseParticles<D> geometry);
+
+  void step(double until) override;
+  bool adaptive() const override { return true; }
+  const Particles<D>& particles() const override { return particles_; }
+  double time() const override { return time_; }
+  long step_index() const override { return step_; }
+  double time_step() const override { return dt_; }
+  const StepStats& stats() const override { return stats_; }
+  std::span<const WallReaction<D>> wall_reactions() const override { return reactions_; }
+  SolverState<D> state() const override;
+  void restore(SolverState<D> state) override;
+  std::string describe() const override;
+  std::vector<std::string> warnings() const override;
+
+  const std::vector<double>& density() const { return density_; }
+  const std::vector<double>& viscosity() const { return viscosity_; }
+  double smoothing_length() const { return kernel_.h; }
+  double sound_speed() const { return config_.sound_speed; }
+
+ private:
+  void find_neighbors();
+  void shepard_filter();   // stage 2
+  void update_pressure();  // stage 3 (and after stage 7, for the outputs)
+  void rates();            // stage 4
+  void accelerations();    // stage 5
+  double adaptive_step() const;  // stage 6, before clipping
+  void measure_wall_reactions();
+  void advance(double dt);  // stage 7
+  void check_state() const;
+  void set_particle_constants();
+  [[noreturn]] void fail(const std::string& what, std::size_t particle) const;
+
+  WcsphConfig config_;
+  Particles<D> particles_;
+  std::vector<WallMotion<D>> motions_;
+  CubicSpline<D> kernel_;
+  RepulsiveWall wall_;
+  NeighborSearch<D> search_;
+  Vec<D> gravity_;
+  std::vector<TaitEos> eos_;      // per material
+  std::vector<double> rho0_;      // rest density of each particle
+  std::vector<double> mass_;      // rho0 l0^d
+  std::vector<double> density_;   // rho, advanced by (3.4)
+  std::vector<double> density_rate_;
+  std::vector<double> viscosity_;
+  std::vector<double> shear_rate_;
+  std::vector<Vec<D>> acceleration_;
+  std::vector<double> courant_term_;  // max_j |h u_ij.r_ij / r_ij^2| of (3.28)
+  std::vector<std::uint8_t> needs_neighbors_;
+  std::vector<WallReaction<D>> reactions_;
+  double time_ = 0.0;
+  long step_ = 0;
+  double dt_ = 0.0;
+  StepStats stats_;
+};
+
+}  // namespace freshflow
