@@ -60,7 +60,6 @@ SphParams read_sph(CaseReader& r) {
   p.wall_cutoff = r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
   p.wall_p1 = r.real("sph.wall_exponent_near", p.wall_p1, Limits::above_up_to(1.0, 100.0), "");
   p.wall_p2 = r.real("sph.wall_exponent_far", p.wall_p2, Limits::above_up_to(0.0, p.wall_p1), "");
-  p.wall_pressure = r.boolean("sph.wall_pressure", p.wall_pressure);
   p.viscosity_cap = r.real("sph.viscosity_cap", p.viscosity_cap, Limits::non_negative(), "Pa s");
   return p;
 }

@@ -4,8 +4,10 @@
 namespace freshflow {
 
 struct SphParams {
-  /// h in spacings (`sph.smoothing_length`, 1.0-2.0); the kernel reaches 2h.
-  double smoothing_length = 1.3;
+  /// h in spacings (`sph.smoothing_length`, 1.0-2.0); the kernel reaches 2h. 1.2: at 1.3 the
+  /// lattice neighbour sits at q = 0.77, close to the kernel gradient's peak at q = 2/3, and the
+  /// compressed bottom row of a column pairs up (docs/wcsph.md).
+  double smoothing_length = 1.2;
   /// Tait exponent gamma of (3.9) (`sph.gamma`, > 1).
   double gamma = 7.0;
   /// c0 (m/s, `sph.sound_speed`); 0: thesis (3.31), sqrt(200 g L) with the case's L.
@@ -23,9 +25,6 @@ struct SphParams {
   double wall_cutoff = 1.0;
   double wall_p1 = 12.0;
   double wall_p2 = 4.0;
-  /// Whether wall particles also enter the pressure gradient (3.12), with the pressure and
-  /// density of the fluid particle they act on (`sph.wall_pressure`).
-  bool wall_pressure = false;
   /// Largest effective viscosity (Pa s, `sph.viscosity_cap`; 0: no cap). It caps only the
   /// regularized yield part: a particle's viscosity is min(mu_eff, max(cap, mu_plastic)).
   double viscosity_cap = 0.0;

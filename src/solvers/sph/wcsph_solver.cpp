@@ -249,8 +249,6 @@ void WcsphSolver<D>::accelerations() {
         a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
                                   r_ij, u_ij, grad, h);
         a += wall_.acceleration<D>(r_ij);
-        if (config_.sph.wall_pressure)  // the wall particle carries particle i's own pressure
-          a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[i], density_[i], grad);
       }
       const double r2 = r_ij.squaredNorm() + 0.01 * h * h;
       courant = std::max(courant, std::abs(h * u_ij.dot(r_ij) / r2));
