@@ -62,16 +62,19 @@ fs::path reference_run(const ScratchDir& scratch) {
 
 /// Starts `freshflow run CASE --out DIR` in the background (fork + exec, so that the test can
 /// signal the program itself, not a shell), its output in DIR.log.
-pid_t spawn_run(const fs::path& dir, const std::string& path) {
+pid_t spawn_run(const fs::path& dir, const std::string& path, const std::string& method = "imps",
+                const std::string& end_time = "0.5", const std::string& every = "0.1") {
+  const std::string method_set = "run.method=" + method, end_set = "run.end_time=" + end_time,
+                    every_set = "run.checkpoint_interval=" + every;
   const std::string log = dir.string() + ".log";
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
-    ::execl(FRESHFLOW_BINARY, FRESHFLOW_BINARY, "run", path.c_str(), "--set", "run.end_time=0.5",
-            "--set", "run.checkpoint_interval=0.1", "--threads", "1", "--out", dir.c_str(),
-            static_cast<char*>(nullptr));
+    ::execl(FRESHFLOW_BINARY, FRESHFLOW_BINARY, "run", path.c_str(), "--set", end_set.c_str(),
+            "--set", every_set.c_str(), "--set", method_set.c_str(), "--threads", "1", "--out",
+            dir.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
@@ -109,6 +112,7 @@ void expect_same_run(const fs::path& reference, const fs::path& run) {
   auto b = read_checkpoint(checkpoint_files(run).back());
   EXPECT_EQ(a.solver.step, b.solver.step);
   EXPECT_EQ(a.solver.time, b.solver.time);
+  EXPECT_TRUE(a.solver.density == b.solver.density);
   EXPECT_EQ(encode_checkpoint(a).size(), encode_checkpoint(b).size());
   a.solver.particles.for_each_field([&](std::string_view name, auto& field, FieldRole) {
     b.solver.particles.for_each_field([&](std::string_view other, auto& field_b, FieldRole) {
@@ -145,6 +149,34 @@ TEST(Checkpoint, KilledRunResumesBitIdentical) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("resumed from checkpoint"), std::string::npos) << r.err;
   expect_same_run(reference, run);
+}
+
+TEST(Checkpoint, KilledWcsphRunResumesBitIdentical) {
+  // The same column under WCSPH (adaptive steps, about 2000 to 0.1 s): the resumed run takes
+  // the same steps and lands on the same output times.
+  ScratchDir scratch("ckpt_kill_wcsph");
+  const std::string args =
+      " --set run.method=wcsph --set run.end_time=0.1 --set run.checkpoint_interval=0.02";
+  const auto reference = scratch / "reference";
+  const auto r0 = testing::run_freshflow(
+      "run " + case_path(scratch) + args + " --threads 1 --out " + reference.string(), scratch);
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  const auto run = scratch / "killed";
+  const pid_t pid = spawn_run(run, case_path(scratch), "wcsph", "0.1", "0.02");
+  ASSERT_TRUE(wait_for_checkpoint(run, pid)) << slurp(run.string() + ".log");
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before it was killed";
+  const auto r = resume(run, scratch);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resumed from checkpoint"), std::string::npos) << r.err;
+  expect_same_run(reference, run);
+  const auto summary = testing::read_json(run / "summary.json");
+  EXPECT_EQ(summary["time_step_min_s"],
+            testing::read_json(reference / "summary.json")["time_step_min_s"]);
+  EXPECT_FALSE(read_checkpoint(checkpoint_files(run).back()).solver.density.empty());
 }
 
 /// SIGINT/SIGTERM: a checkpoint of the step it stopped at, the exit code, and how to resume.

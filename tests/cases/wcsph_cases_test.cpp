@@ -1,0 +1,131 @@
+// The verification cases under WCSPH (issue 7, docs/wcsph.md): the hydrostatic column's bottom
+// pressure, the water dam break against Martin & Moyce (1952), the applicability warning of
+// thesis (3.34), and the adaptive step landing on the output times.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "support/cli.hpp"
+
+namespace freshflow {
+namespace {
+
+using testing::ScratchDir;
+
+nlohmann::json run_wcsph(const std::string& file, const std::string& extra,
+                         const ScratchDir& scratch) {
+  const auto result = testing::run_freshflow(
+      "run " + testing::source_path(file) + " --set run.method=wcsph --out " +
+          (scratch / "run").string() + " --threads 1 " + extra,
+      scratch);
+  EXPECT_EQ(result.code, 0) << result.err;
+  return testing::read_json(scratch / "run" / "summary.json");
+}
+
+/// A timeseries.csv column against time_s.
+std::vector<std::pair<double, double>> series(const std::filesystem::path& csv,
+                                              const std::string& column) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
+  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+  std::vector<std::pair<double, double>> out;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    for (std::stringstream s(line); std::getline(s, line, ',');) v.push_back(std::stod(line));
+    out.emplace_back(v[0], v[at]);
+  }
+  return out;
+}
+
+double at_time(const std::vector<std::pair<double, double>>& s, double t) {
+  for (std::size_t i = 1; i < s.size(); ++i)
+    if (s[i].first >= t)
+      return s[i - 1].second +
+             (t - s[i - 1].first) / (s[i].first - s[i - 1].first) * (s[i].second - s[i - 1].second);
+  return std::nan("");
+}
+
+TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {
+  // 2D, l0 = 10 mm, 1 s (docs/wcsph.md: -1.6 % after 2 s, +0.7 % after 1 s).
+  ScratchDir scratch("wcsph_column");
+  const auto s = run_wcsph("cases/verification/hydrostatic_column.toml",
+                           "--set run.end_time=1.0", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  const double p = s["bottom_pressure_pa"], theory = s["theory"]["bottom_pressure_pa"];
+  EXPECT_NEAR(p, theory, 0.05 * theory);
+  EXPECT_EQ(s["simulated_time_s"].get<double>(), 1.0);
+  const double mean = s["time_step_s"], smallest = s["time_step_min_s"];
+  EXPECT_LE(smallest, mean);
+  EXPECT_LE(mean, 0.002);  // run.time_step is only the upper bound
+  EXPECT_NEAR(mean, 1.0 / s["steps"].get<double>(), 1e-15);
+  EXPECT_GT(s["density_ratio_max"].get<double>(), 1.0);
+  EXPECT_LT(s["density_ratio_max"].get<double>(), 1.01);
+  // Snapshots at t = 0, 0.1, ..., 1.0 exactly (21 of them).
+  const std::string pvd = testing::slurp(scratch / "run" / "particles.pvd");
+  EXPECT_NE(pvd.find("timestep=\"0.5\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"1\""), std::string::npos) << pvd;
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(scratch / "run" / "vtk"),
+                          std::filesystem::directory_iterator{}),
+            11);
+}
+
+TEST(WcsphDamBreak, WaterFrontFollowsMartinAndMoyceAndWarns) {
+  // 2D, l0 = 10 mm (a/10). Measured (docs/wcsph.md): Z_sim - Z within -0.19 .. +0.13 for
+  // T <= 3.0 (at 5 mm: -0.10 .. +0.18 up to T = 3.35). Tolerance 0.3 a: the experiment's
+  // release lag (+0.1 to +0.3 a, docs/dam_break.md) and one spacing (0.1 a) of front resolution.
+  // After T = 3 the 10 mm tongue is one particle thick and breaks up, so it is not compared.
+  ScratchDir scratch("wcsph_dam_break");
+  const auto s =
+      run_wcsph("cases/verification/dam_break_water.toml", "--set run.spacing=0.01", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  const double a = 0.1, scale = std::sqrt(2.0 * 9.81 / a);
+  const auto front = series(scratch / "run" / "timeseries.csv", "front_position_m");
+  std::ifstream in(testing::source_path("cases/reference/martin_moyce_1952.csv"));
+  int compared = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("a_1.125in,", 0) != 0 && line.rfind("a_2.25in,", 0) != 0) continue;
+    std::stringstream fields(line.substr(line.find(',') + 1));
+    double big_t, z;
+    char comma;
+    fields >> big_t >> comma >> z;
+    if (big_t > 3.0) continue;
+    EXPECT_NEAR(at_time(front, big_t / scale) / a, z, 0.3) << line;
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+  // Water from 0.2 m breaks (3.34) by far, and its fastest particles pass 0.1 c0.
+  const auto& w = s["warnings"];
+  ASSERT_EQ(w.size(), 2u) << w.dump();
+  EXPECT_NE(w[0].get<std::string>().find("(3.34)"), std::string::npos);
+  EXPECT_NE(w[1].get<std::string>().find("Mach"), std::string::npos);
+  EXPECT_FALSE(s["wcsph"]["criterion_3_34_satisfied"].get<bool>());
+  EXPECT_NE(testing::slurp(scratch / "run" / "log.txt").find("warning: WCSPH is outside"),
+            std::string::npos);
+}
+
+TEST(WcsphApplicability, NoWarningForTheViscousDamBreak) {
+  // Concrete (2354 kg/m3, 397 Pa s) from 0.2 m: (3.33) gives 1.16 m/s, under sqrt(2 g L) =
+  // 1.98 m/s. The case's 4 mm, 2 ms (about 120 steps).
+  ScratchDir scratch("wcsph_viscous");
+  const auto s =
+      run_wcsph("cases/verification/dam_break_viscous.toml", "--set run.end_time=0.002", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  EXPECT_TRUE(s["warnings"].empty()) << s["warnings"].dump();
+  EXPECT_TRUE(s["wcsph"]["criterion_3_34_satisfied"].get<bool>());
+  EXPECT_TRUE(s["wcsph"]["max_speed_within_limit"].get<bool>());
+  EXPECT_NEAR(s["wcsph"]["u_max_estimate_m_s"].get<double>(), 1.16, 0.01);
+  EXPECT_NEAR(s["wcsph"]["mach_limit_speed_m_s"].get<double>(), 1.98, 0.01);
+  // The viscous limit decides the step: 0.125 h^2 rho / mu = 1.71e-5 s at h = 1.2 x 4 mm, below
+  // (3.26)'s 0.1 h / c0 = 2.4e-5 s.
+  const double viscous = 0.125 * 0.0048 * 0.0048 * 2354 / 397;
+  EXPECT_NEAR(s["time_step_s"].get<double>(), viscous, 0.02 * viscous);
+}
+
+}  // namespace
+}  // namespace freshflow
