@@ -127,5 +127,42 @@ TEST(WcsphApplicability, NoWarningForTheViscousDamBreak) {
   EXPECT_NEAR(s["time_step_s"].get<double>(), viscous, 0.02 * viscous);
 }
 
+TEST(WcsphTaylorCouette, TheInnerCylinderDragsTheFluid) {
+  // The thesis's cell at 10 mm for 0.1 s under WCSPH: a smoke test of a closed domain with
+  // moving repulsive walls (c0 = 10 x the inner wall's 0.05 m/s). docs/wcsph.md has the 5 mm
+  // numbers and why one wall layer transmits too little shear.
+  ScratchDir scratch("wcsph_couette");
+  const auto s = run_wcsph("cases/thesis/taylor_couette.toml",
+                           "--set run.spacing=0.01 --set run.end_time=0.1", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  EXPECT_NEAR(s["wcsph"]["sound_speed_m_s"].get<double>(), 0.5, 1e-12);
+  EXPECT_GT(s["torque_per_length_n_m"].get<double>(), 0.0);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.6);
+  EXPECT_LT(s["density_ratio_max"].get<double>(), 1.01);
+}
+
+TEST(WcsphViscosityCap, CapsOnlyTheYieldPartAndSaysSo) {
+  // Bingham, tau_b = 100 Pa, beta = 100 s: 10100 Pa s at rest, capped at 1000 Pa s.
+  ScratchDir scratch("wcsph_cap");
+  const auto s = run_wcsph("cases/verification/taylor_couette_bingham.toml",
+                           "--set run.spacing=0.01 --set run.end_time=0.01 "
+                           "--set sph.viscosity_cap=1000",
+                           scratch);
+  ASSERT_EQ(s["status"], "finished");
+  ASSERT_EQ(s["warnings"].size(), 1u) << s["warnings"].dump();
+  EXPECT_NE(s["warnings"][0].get<std::string>().find("capped at 1000 Pa s"), std::string::npos);
+  // The viscous limit at the cap: 0.125 h^2 rho / 1000 Pa s = 4.14e-5 s.
+  EXPECT_NEAR(s["time_step_s"].get<double>(), 0.125 * 0.012 * 0.012 * 2300 / 1000, 2e-6);
+  // A cap below the plastic viscosity (100 Pa s) caps nothing.
+  ScratchDir low("wcsph_cap_low");
+  const auto t = run_wcsph("cases/verification/taylor_couette_bingham.toml",
+                           "--set run.spacing=0.01 --set run.end_time=0.001 "
+                           "--set sph.viscosity_cap=10",
+                           low);
+  EXPECT_LE(t["time_step_s"].get<double>(), 0.125 * 0.012 * 0.012 * 2300 / 100);
+  ASSERT_EQ(t["warnings"].size(), 1u);
+  EXPECT_NE(t["warnings"][0].get<std::string>().find("capped at 100 Pa s"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace freshflow
