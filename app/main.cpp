@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   using namespace freshflow;
   CLI::App root{
-      "freshflow: fresh-concrete flow by a particle method (I-MPS) and pumping models"};
+      "freshflow: fresh-concrete flow by particle methods (I-MPS, WCSPH) and pumping models"};
   root.set_version_flag("--version", FRESHFLOW_VERSION);
   root.require_subcommand(1);
 

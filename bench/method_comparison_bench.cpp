@@ -44,7 +44,8 @@ Measured run(const std::string& file, const std::string& method, double simulate
 int main(int argc, char** argv) {
   int threads = 1;
   double simulated = 0.1;
-  std::string file = std::string(FRESHFLOW_SOURCE_DIR) + "/cases/verification/dam_break_viscous.toml";
+  std::string file =
+      std::string(FRESHFLOW_SOURCE_DIR) + "/cases/verification/dam_break_viscous.toml";
   for (int k = 1; k + 1 < argc; ++k) {
     if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
     if (!std::strcmp(argv[k], "--simulated")) simulated = std::atof(argv[k + 1]);
@@ -52,8 +53,8 @@ int main(int argc, char** argv) {
   }
   const auto imps = run(file, "imps", simulated, threads);
   const auto wcsph = run(file, "wcsph", simulated, threads);
-  fmt::print("{:<7} {:>9} {:>7} {:>11} {:>9} {:>14}\n", "method", "particles", "steps",
-             "mean dt s", "wall s", "wall s / sim s");
+  fmt::print("{:<7} {:>9} {:>7} {:>11} {:>9} {:>14}\n", "method", "particles", "steps", "mean dt s",
+             "wall s", "wall s / sim s");
   for (const auto& [name, m] : {std::pair{"imps", imps}, std::pair{"wcsph", wcsph}})
     fmt::print("{:<7} {:>9} {:>7} {:>11.3g} {:>9.2f} {:>14.1f}\n", name, m.particles, m.steps,
                m.mean_step, m.wall, m.wall / m.simulated);

@@ -43,8 +43,8 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
                                          std::vector<std::unique_ptr<Probe<D>>>& probes) {
   if (config.run.method != "wcsph")
     return std::make_unique<ImpsStepper<D>>(
-        ImpsConfig{run, config.mps, {config.material}, config.viscosity_solver,
-                   config.pressure_solver},
+        ImpsConfig{
+            run, config.mps, {config.material}, config.viscosity_solver, config.pressure_solver},
         std::move(particles));
   const double c0 = wcsph_sound_speed(config, run.gravity);
   ApplicabilityInput in;

@@ -18,8 +18,8 @@
 #include "driver/checkpoint.hpp"
 #include "driver/interrupt.hpp"
 #include "driver/make_stepper.hpp"
-#include "driver/run_schedule.hpp"
 #include "driver/run_outputs.hpp"
+#include "driver/run_schedule.hpp"
 #include "io/case_config.hpp"
 
 namespace freshflow {
@@ -125,19 +125,18 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
                       resuming ? (dir / "case.toml").string() : options.case_path, D,
                       config.run.method, config.geometry_kind));
   const auto& p = solver.particles();
-  out.log(
-      fmt::format("particles {} (fluid {}, wall {}, dummy wall {}) | spacing {:g} m | dt {}{:g} s | "
-                  "{} | threads {}",
-                  p.size(), p.count(ParticleType::Fluid), p.count(ParticleType::Wall),
-                  p.count(ParticleType::DummyWall), config.run.spacing,
-                  solver.adaptive() ? "<= " : "", config.run.time_step, solver.describe(),
-                  thread_count()));
+  out.log(fmt::format(
+      "particles {} (fluid {}, wall {}, dummy wall {}) | spacing {:g} m | dt {}{:g} s | "
+      "{} | threads {}",
+      p.size(), p.count(ParticleType::Fluid), p.count(ParticleType::Wall),
+      p.count(ParticleType::DummyWall), config.run.spacing, solver.adaptive() ? "<= " : "",
+      config.run.time_step, solver.describe(), thread_count()));
 
   const RunSchedule schedule(config.run, solver.adaptive());
   auto view = [&] {
-    return StepView<D>{solver.particles(),  solver.time(),      solver.step_index(),
-                       solver.time_step(),  config.run.end_time, config.run.spacing,
-                       solver.stats(),      solver.wall_reactions()};
+    return StepView<D>{solver.particles(), solver.time(),          solver.step_index(),
+                       solver.time_step(), config.run.end_time,    config.run.spacing,
+                       solver.stats(),     solver.wall_reactions()};
   };
   RunSummary summary;
   if (checkpoint) {

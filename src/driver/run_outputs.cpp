@@ -112,7 +112,8 @@ void RunOutputs<D>::finish(const RunSummary& summary, const StepView<D>& view,
   j["steps"] = summary.steps;
   j["time_step_s"] = view.time_step;
   if (summary.adaptive_step) {  // WCSPH: the mean step over the whole run, and the smallest
-    j["time_step_s"] = summary.steps ? view.time / static_cast<double>(summary.steps) : view.time_step;
+    j["time_step_s"] =
+        summary.steps ? view.time / static_cast<double>(summary.steps) : view.time_step;
     j["time_step_min_s"] = summary.steps ? summary.time_step_min : view.time_step;
   }
   j["simulated_time_s"] = view.time;

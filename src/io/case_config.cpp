@@ -53,11 +53,13 @@ SphParams read_sph(CaseReader& r) {
   p.gamma = r.real("sph.gamma", p.gamma, Limits::above_up_to(1.0, 100.0), "");
   p.sound_speed = r.real("sph.sound_speed", p.sound_speed, Limits::non_negative(), "m/s");
   p.cfl = r.real("sph.cfl", p.cfl, Limits::above_up_to(0.0, 1.0), "");
-  p.viscous_number = r.real("sph.viscous_number", p.viscous_number, Limits::above_up_to(0.0, 1.0), "");
+  p.viscous_number =
+      r.real("sph.viscous_number", p.viscous_number, Limits::above_up_to(0.0, 1.0), "");
   p.shepard_interval =
       static_cast<int>(r.integer("sph.shepard_interval", p.shepard_interval, 0, 1000000));
   p.wall_strength = r.real("sph.wall_strength", p.wall_strength, Limits::non_negative(), "m2/s2");
-  p.wall_cutoff = r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
+  p.wall_cutoff =
+      r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
   p.wall_p1 = r.real("sph.wall_exponent_near", p.wall_p1, Limits::above_up_to(1.0, 100.0), "");
   p.wall_p2 = r.real("sph.wall_exponent_far", p.wall_p2, Limits::above_up_to(0.0, p.wall_p1), "");
   p.viscosity_cap = r.real("sph.viscosity_cap", p.viscosity_cap, Limits::non_negative(), "Pa s");

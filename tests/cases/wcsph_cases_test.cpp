@@ -54,8 +54,8 @@ double at_time(const std::vector<std::pair<double, double>>& s, double t) {
 TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {
   // 2D, l0 = 10 mm, 1 s (docs/wcsph.md: -1.6 % after 2 s, +0.7 % after 1 s).
   ScratchDir scratch("wcsph_column");
-  const auto s = run_wcsph("cases/verification/hydrostatic_column.toml",
-                           "--set run.end_time=1.0", scratch);
+  const auto s =
+      run_wcsph("cases/verification/hydrostatic_column.toml", "--set run.end_time=1.0", scratch);
   ASSERT_EQ(s["status"], "finished");
   const double p = s["bottom_pressure_pa"], theory = s["theory"]["bottom_pressure_pa"];
   EXPECT_NEAR(p, theory, 0.05 * theory);

@@ -24,9 +24,7 @@ struct TaitEos {
   double density(double p) const { return rho0 * std::pow(1.0 + p / stiffness(), 1.0 / gamma); }
 
   /// c(rho) = sqrt(dP/drho).
-  double sound_speed(double rho) const {
-    return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0));
-  }
+  double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
 };
 
 /// Thesis (3.31): c0 = sqrt(200 g L), ten times the free-fall speed sqrt(2 g L) from height L.

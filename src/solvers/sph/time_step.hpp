@@ -16,8 +16,7 @@ namespace freshflow {
 
 /// (3.27) for one particle: sqrt(h/|f|), infinite for f = 0.
 inline double force_step(double h, double acceleration) {
-  return acceleration > 0.0 ? std::sqrt(h / acceleration)
-                            : std::numeric_limits<double>::infinity();
+  return acceleration > 0.0 ? std::sqrt(h / acceleration) : std::numeric_limits<double>::infinity();
 }
 
 /// (3.28) for one particle: h / (c + max_j |h u_ij.r_ij / r_ij^2|), the largest term given.

@@ -8,9 +8,8 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
-#include "solvers/mps/shear_rate.hpp"
-#include "solvers/sph/sph_operators.hpp"
 #include "solvers/sph/time_step.hpp"
+#include "solvers/sph/wcsph_particles.hpp"
 
 namespace freshflow {
 namespace {
@@ -18,9 +17,6 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-
-bool is_fluid(ParticleType t) { return t == ParticleType::Fluid; }
-bool is_repulsive_wall(ParticleType t) { return t == ParticleType::Wall; }
 
 }  // namespace
 
@@ -115,8 +111,8 @@ std::vector<std::string> WcsphSolver<D>::warnings() const {
   if (cap <= 0.0) return out;
   for (const auto& m : config_.materials) {
     const double plastic = plastic_viscosity(m.rheology);
-    const double zero_shear = std::visit([](const auto& law) { return law.viscosity(0.0); },
-                                         m.rheology);
+    const double zero_shear =
+        std::visit([](const auto& law) { return law.viscosity(0.0); }, m.rheology);
     if (zero_shear > std::max(cap, plastic))
       out.push_back(fmt::format(
           "WCSPH: the effective viscosity is capped at {:g} Pa s (sph.viscosity_cap; the "
@@ -144,28 +140,6 @@ void WcsphSolver<D>::find_neighbors() {
   stats_.neighbor_seconds += seconds_since(start);
 }
 
-/// Shepard filter (thesis 3.3): rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij over the fluid
-/// particles around i and i itself, a zeroth-order kernel correction of the density field.
-template <int D>
-void WcsphSolver<D>::shepard_filter() {
-  const auto& x = particles_.position;
-  const auto& type = particles_.type;
-  std::vector<double> filtered = density_;
-  for_each_index(particles_.size(), [&](std::size_t i) {
-    if (!is_fluid(type[i])) return;
-    const double w0 = kernel_.value(0.0);
-    double num = mass_[i] * w0, den = mass_[i] / density_[i] * w0;
-    for (auto j : search_.neighbors(i)) {
-      if (!is_fluid(type[j])) continue;
-      const double w = kernel_.value((x[i] - x[j]).norm());
-      num += mass_[j] * w;
-      den += mass_[j] / density_[j] * w;
-    }
-    filtered[i] = num / den;
-  });
-  density_ = std::move(filtered);
-}
-
 template <int D>
 void WcsphSolver<D>::update_pressure() {
   for_each_index(particles_.size(), [&](std::size_t i) {
@@ -177,127 +151,6 @@ void WcsphSolver<D>::update_pressure() {
     particles_.pressure[i] = eos_[particles_.material[i]].pressure(density_[i]);
     particles_.number_density[i] = density_[i] / rho0_[i];  // the VTK field holds rho/rho0
   });
-}
-
-/// Velocity gradient G = [sum_j V_j (u_j - u_i) grad W^T] [sum_j V_j (x_j - x_i) grad W^T]^-1
-/// (the corrected SPH gradient, exact for a linear field; walls take part with their velocity),
-/// its shear rate (3.16) and the effective viscosity; and the continuity equation (3.4).
-template <int D>
-void WcsphSolver<D>::rates() {
-  using Mat = Eigen::Matrix<double, D, D>;
-  const auto& x = particles_.position;
-  const auto& u = particles_.velocity;
-  const auto& type = particles_.type;
-  for_each_index(particles_.size(), [&](std::size_t i) {
-    if (!is_fluid(type[i])) return;
-    Mat moment = Mat::Zero(), flux = Mat::Zero();
-    double drho = 0.0;
-    for (auto j : search_.neighbors(i)) {
-      if (!is_fluid(type[j]) && !is_repulsive_wall(type[j])) continue;
-      const Vec<D> r_ij = x[i] - x[j];
-      const Vec<D> grad = kernel_.gradient(r_ij);
-      const Vec<D> u_ij = u[i] - u[j];
-      if (is_fluid(type[j])) drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
-      const double volume = mass_[j] / density_[j];
-      moment -= volume * r_ij * grad.transpose();
-      flux -= volume * u_ij * grad.transpose();
-    }
-    density_rate_[i] = drho;
-    const double scale = moment.trace();
-    Mat g = Mat::Zero();
-    if (scale > 0.0)
-      g = std::abs(moment.determinant()) < 1e-6 * std::pow(scale / D, D) ? flux
-                                                                          : Mat(flux * moment.inverse());
-    shear_rate_[i] = freshflow::shear_rate<D>(g);
-  });
-  const double cap = config_.sph.viscosity_cap;
-  for (std::size_t m = 0; m < config_.materials.size(); ++m)
-    std::visit(
-        [&](const auto& law) {
-          const double ceiling = std::max(cap, plastic_viscosity(config_.materials[m].rheology));
-          for_each_index(particles_.size(), [&](std::size_t i) {
-            if (particles_.material[i] != m || !is_fluid(type[i])) return;
-            const double mu = law.viscosity(shear_rate_[i]);
-            viscosity_[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
-          });
-        },
-        config_.materials[m].rheology);
-}
-
-template <int D>
-void WcsphSolver<D>::accelerations() {
-  const auto& x = particles_.position;
-  const auto& u = particles_.velocity;
-  const auto& p = particles_.pressure;
-  const auto& type = particles_.type;
-  const double h = kernel_.h;
-  for_each_index(particles_.size(), [&](std::size_t i) {
-    if (!is_fluid(type[i])) return;
-    Vec<D> a = gravity_;
-    double courant = 0.0;
-    for (auto j : search_.neighbors(i)) {
-      const bool fluid = is_fluid(type[j]);
-      if (!fluid && !is_repulsive_wall(type[j])) continue;
-      const Vec<D> r_ij = x[i] - x[j];
-      const Vec<D> u_ij = u[i] - u[j];
-      const Vec<D> grad = kernel_.gradient(r_ij);
-      if (fluid) {
-        a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
-        a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[j],
-                                  density_[j], r_ij, u_ij, grad, h);
-      } else {  // a wall particle: no-slip with its own velocity, the fluid's viscosity
-        a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
-                                  r_ij, u_ij, grad, h);
-        a += wall_.acceleration<D>(r_ij);
-      }
-      const double r2 = r_ij.squaredNorm() + 0.01 * h * h;
-      courant = std::max(courant, std::abs(h * u_ij.dot(r_ij) / r2));
-    }
-    acceleration_[i] = a;
-    courant_term_[i] = courant;
-  });
-}
-
-template <int D>
-double WcsphSolver<D>::adaptive_step() const {
-  const double h = kernel_.h;
-  double force = std::numeric_limits<double>::infinity(), cv = force, viscous = force;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    if (!is_fluid(particles_.type[i])) continue;
-    const double c = eos_[particles_.material[i]].sound_speed(density_[i]);
-    force = std::min(force, force_step(h, acceleration_[i].norm()));
-    cv = std::min(cv, courant_viscous_step(h, c, courant_term_[i]));
-    viscous = std::min(viscous,
-                       viscous_step(h, density_[i], viscosity_[i], config_.sph.viscous_number));
-  }
-  return std::min({config_.sph.cfl * std::min(force, cv), viscous, config_.run.time_step});
-}
-
-/// Force and torque of the fluid on each moving wall: minus the viscous and repulsive
-/// accelerations that its particles give the fluid, times the fluid particles' mass.
-template <int D>
-void WcsphSolver<D>::measure_wall_reactions() {
-  if (motions_.empty()) return;
-  reactions_.assign(motions_.size(), WallReaction<D>{});
-  const auto& x = particles_.position;
-  const auto& u = particles_.velocity;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    if (!is_fluid(particles_.type[i])) continue;
-    for (auto j : search_.neighbors(i)) {
-      const int m = particles_.wall_motion[j];
-      if (!is_repulsive_wall(particles_.type[j]) || m < 0) continue;
-      const Vec<D> r_ij = x[i] - x[j];
-      const Vec<D> a = sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i],
-                                            rho0_[j], r_ij, u[i] - u[j],
-                                            kernel_.gradient(r_ij), kernel_.h) +
-                       wall_.acceleration<D>(r_ij);
-      auto& reaction = reactions_[static_cast<std::size_t>(m)];
-      const Vec<D> f = -mass_[i] * a;
-      reaction.force += f;
-      const Vec<D> arm = x[j] - motions_[static_cast<std::size_t>(m)].centre;
-      reaction.torque += arm[0] * f[1] - arm[1] * f[0];
-    }
-  }
 }
 
 template <int D>

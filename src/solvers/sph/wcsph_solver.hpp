@@ -60,10 +60,10 @@ class WcsphSolver final : public Stepper<D> {
 
  private:
   void find_neighbors();
-  void shepard_filter();   // stage 2
-  void update_pressure();  // stage 3 (and after stage 7, for the outputs)
-  void rates();            // stage 4
-  void accelerations();    // stage 5
+  void shepard_filter();         // stage 2
+  void update_pressure();        // stage 3 (and after stage 7, for the outputs)
+  void rates();                  // stage 4
+  void accelerations();          // stage 5
   double adaptive_step() const;  // stage 6, before clipping
   void measure_wall_reactions();
   void advance(double dt);  // stage 7
@@ -78,10 +78,10 @@ class WcsphSolver final : public Stepper<D> {
   RepulsiveWall wall_;
   NeighborSearch<D> search_;
   Vec<D> gravity_;
-  std::vector<TaitEos> eos_;      // per material
-  std::vector<double> rho0_;      // rest density of each particle
-  std::vector<double> mass_;      // rho0 l0^d
-  std::vector<double> density_;   // rho, advanced by (3.4)
+  std::vector<TaitEos> eos_;     // per material
+  std::vector<double> rho0_;     // rest density of each particle
+  std::vector<double> mass_;     // rho0 l0^d
+  std::vector<double> density_;  // rho, advanced by (3.4)
   std::vector<double> density_rate_;
   std::vector<double> viscosity_;
   std::vector<double> shear_rate_;
