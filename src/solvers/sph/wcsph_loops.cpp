@@ -37,7 +37,8 @@ void WcsphSolver<D>::shepard_filter() {
 
 /// Velocity gradient G = [sum_j V_j (u_j - u_i) grad W^T] [sum_j V_j (x_j - x_i) grad W^T]^-1
 /// (the corrected SPH gradient, exact for a linear field; walls take part with their velocity),
-/// its shear rate (3.16) and the effective viscosity; and the continuity equation (3.4).
+/// its shear rate (3.16) and the effective viscosity; and the continuity equation (3.4)
+/// over the fluid neighbours (walls left out: docs/wcsph.md, "Walls").
 template <int D>
 void WcsphSolver<D>::rates() {
   using Mat = Eigen::Matrix<double, D, D>;

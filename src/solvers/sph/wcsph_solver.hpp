@@ -4,7 +4,7 @@
 //   2. every `sph.shepard_interval` steps the Shepard filter resets rho (thesis 3.3);
 //   3. pressure from the Tait EOS (3.9);
 //   4. velocity gradient, shear rate (3.16) and effective viscosity from the rheology law;
-//      density rate by the continuity equation (3.4), walls included;
+//      density rate by the continuity equation (3.4) over the fluid neighbours;
 //   5. acceleration: gravity, symmetric pressure gradient (3.12) among fluid particles, viscous
 //      term (3.6) with fluid and wall particles, Monaghan's wall repulsion;
 //   6. the step: (3.26)-(3.28) with the viscous limit and `run.time_step` as upper bound,
