@@ -15,6 +15,7 @@
 #include "models/material.hpp"
 #include "models/walls/wall_slip.hpp"
 #include "solvers/mps/imps_params.hpp"
+#include "solvers/sph/sph_params.hpp"
 
 namespace freshflow::io {
 
@@ -26,6 +27,7 @@ struct CaseConfig {
   Material material;
   WallSlip wall;  ///< `wall.*`: the slip law of the fixed walls
   ImpsParams mps;
+  SphParams sph;
   linalg::SparseSolverParams viscosity_solver;
   linalg::SparseSolverParams pressure_solver;
   GeometryParams geometry;

@@ -57,12 +57,13 @@ fs::path reference_run(const ScratchDir& scratch) {
   return dir;
 }
 
-/// Starts `freshflow run CASE --out DIR` (0.5 s, checkpoints every 0.1 s, 1 thread) in the
-/// background, its output in DIR.log.
-pid_t spawn_run(const fs::path& dir, const std::string& path) {
+/// Starts `freshflow run CASE --out DIR` (by default I-MPS, 0.5 s, checkpoints every 0.1 s;
+/// 1 thread) in the background, its output in DIR.log.
+pid_t spawn_run(const fs::path& dir, const std::string& path, const std::string& method = "imps",
+                const std::string& end_time = "0.5", const std::string& every = "0.1") {
   return testing::spawn_freshflow(
-      {"run", path, "--set", "run.end_time=0.5", "--set", "run.checkpoint_interval=0.1",
-       "--threads", "1", "--out", dir.string()},
+      {"run", path, "--set", "run.method=" + method, "--set", "run.end_time=" + end_time, "--set",
+       "run.checkpoint_interval=" + every, "--threads", "1", "--out", dir.string()},
       dir.string() + ".log");
 }
 
@@ -91,6 +92,31 @@ TEST(Checkpoint, KilledRunResumesBitIdentical) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("resumed from checkpoint"), std::string::npos) << r.err;
   expect_same_run(reference, run);
+}
+
+TEST(Checkpoint, KilledWcsphRunResumesBitIdentical) {
+  // The same column under WCSPH (adaptive steps, about 2000 to 0.1 s): the resumed run takes
+  // the same steps and lands on the same output times.
+  ScratchDir scratch("ckpt_kill_wcsph");
+  const std::string args =
+      " --set run.method=wcsph --set run.end_time=0.1 --set run.checkpoint_interval=0.02";
+  const auto reference = scratch / "reference";
+  const auto r0 = testing::run_freshflow(
+      "run " + case_path(scratch) + args + " --threads 1 --out " + reference.string(), scratch);
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  const auto run = scratch / "killed";
+  const pid_t pid = spawn_run(run, case_path(scratch), "wcsph", "0.1", "0.02");
+  ASSERT_TRUE(testing::wait_for_checkpoint(run, pid)) << slurp(run.string() + ".log");
+  ASSERT_TRUE(testing::kill_hard(pid));
+  ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before it was killed";
+  const auto r = resume(run, scratch);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resumed from checkpoint"), std::string::npos) << r.err;
+  expect_same_run(reference, run);
+  const auto summary = testing::read_json(run / "summary.json");
+  EXPECT_EQ(summary["time_step_min_s"],
+            testing::read_json(reference / "summary.json")["time_step_min_s"]);
+  EXPECT_FALSE(read_checkpoint(checkpoint_files(run).back()).solver.density.empty());
 }
 
 /// SIGINT/SIGTERM: a checkpoint of the step it stopped at, the exit code, and how to resume.

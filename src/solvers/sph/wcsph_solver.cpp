@@ -1,0 +1,218 @@
+#include "solvers/sph/wcsph_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.hpp"
+#include "core/parallel.hpp"
+#include "solvers/sph/time_step.hpp"
+#include "solvers/sph/wcsph_particles.hpp"
+
+namespace freshflow {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+template <int D>
+WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
+    : config_(std::move(config)),
+      particles_(std::move(geometry.particles)),
+      motions_(std::move(geometry.motions)),
+      kernel_(config_.sph.smoothing_length * config_.run.spacing),
+      wall_{config_.sph.wall_strength > 0.0 ? config_.sph.wall_strength
+                                            : config_.sound_speed * config_.sound_speed / 40.0,
+            config_.sph.wall_cutoff * config_.run.spacing, config_.sph.wall_p1,
+            config_.sph.wall_p2},
+      search_(geometry.domain, kernel_.support()),
+      gravity_(-config_.run.gravity * up<D>()) {
+  particles_.reorder(cell_order(search_, particles_.position));
+  for (const auto& m : config_.materials)
+    eos_.push_back({m.density, config_.sound_speed, config_.sph.gamma});
+  set_particle_constants();
+  const std::size_t n = particles_.size();
+  // Start hydrostatic: rho from P = rho0 g (y_top - y), y_top the fluid's top surface.
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(particles_.type[i])) top = std::max(top, particles_.position[i][D - 1]);
+  top += 0.5 * config_.run.spacing;
+  density_ = rho0_;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(particles_.type[i])) {
+      const double p = rho0_[i] * config_.run.gravity * (top - particles_.position[i][D - 1]);
+      density_[i] = eos_[particles_.material[i]].density(p);
+    }
+  update_pressure();
+  density_rate_.assign(n, 0.0);
+  viscosity_.assign(n, 0.0);
+  shear_rate_.assign(n, 0.0);
+  acceleration_.assign(n, Vec<D>::Zero());
+  courant_term_.assign(n, 0.0);
+  reactions_.assign(motions_.size(), WallReaction<D>{});
+  dt_ = config_.run.time_step;
+}
+
+template <int D>
+void WcsphSolver<D>::set_particle_constants() {
+  const std::size_t n = particles_.size();
+  rho0_.resize(n);
+  mass_.resize(n);
+  needs_neighbors_.resize(n);
+  const double volume = std::pow(config_.run.spacing, D);
+  for (std::size_t i = 0; i < n; ++i) {
+    rho0_[i] = config_.materials.at(particles_.material[i]).density;
+    mass_[i] = rho0_[i] * volume;
+    needs_neighbors_[i] = is_fluid(particles_.type[i]);
+  }
+}
+
+template <int D>
+SolverState<D> WcsphSolver<D>::state() const {
+  SolverState<D> s;
+  s.particles = particles_;
+  s.time = time_;
+  s.step = step_;
+  s.pressure_offset.assign(particles_.size(), 0.0);
+  s.density = density_;
+  return s;
+}
+
+template <int D>
+void WcsphSolver<D>::restore(SolverState<D> state) {
+  if (state.density.size() != state.particles.size())
+    throw std::runtime_error("the checkpoint holds no WCSPH density field");
+  particles_ = std::move(state.particles);
+  time_ = state.time;
+  step_ = state.step;
+  density_ = std::move(state.density);
+  set_particle_constants();
+}
+
+template <int D>
+std::string WcsphSolver<D>::describe() const {
+  const auto& eos = eos_.front();
+  return fmt::format(
+      "h {:.4g} m ({:g} spacings) | c0 {:.4g} m/s | B {:.4g} Pa | gamma {:g} | wall D {:.4g} "
+      "m2/s2, r0 {:.4g} m",
+      kernel_.h, config_.sph.smoothing_length, config_.sound_speed, eos.stiffness(), eos.gamma,
+      wall_.strength, wall_.cutoff);
+}
+
+template <int D>
+std::vector<std::string> WcsphSolver<D>::warnings() const {
+  std::vector<std::string> out;
+  const double cap = config_.sph.viscosity_cap;
+  if (cap <= 0.0) return out;
+  for (const auto& m : config_.materials) {
+    const double plastic = plastic_viscosity(m.rheology);
+    const double zero_shear =
+        std::visit([](const auto& law) { return law.viscosity(0.0); }, m.rheology);
+    if (zero_shear > std::max(cap, plastic))
+      out.push_back(fmt::format(
+          "WCSPH: the effective viscosity is capped at {:g} Pa s (sph.viscosity_cap; the "
+          "plastic viscosity {:g} Pa s is never capped): the regularized yield part above it "
+          "is cut, so the yield stress acts only where the shear rate is high enough",
+          std::max(cap, plastic), plastic));
+  }
+  return out;
+}
+
+template <int D>
+void WcsphSolver<D>::fail(const std::string& what, std::size_t particle) const {
+  const auto& x = particles_.position[particle];
+  std::string where;
+  for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", x[a]);
+  throw RunError(fmt::format("{} at step {} (t = {:.6g} s), particle {} at ({}) m", what, step_ + 1,
+                             time_, particle, where));
+}
+
+template <int D>
+void WcsphSolver<D>::find_neighbors() {
+  const auto start = std::chrono::steady_clock::now();
+  if (auto escaped = search_.build(particles_.position, needs_neighbors_))
+    fail("a particle left the domain or became non-finite (neighbour search)", *escaped);
+  stats_.neighbor_seconds += seconds_since(start);
+}
+
+template <int D>
+void WcsphSolver<D>::update_pressure() {
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (!is_fluid(particles_.type[i])) {
+      particles_.pressure[i] = 0.0;
+      particles_.number_density[i] = 1.0;
+      return;
+    }
+    particles_.pressure[i] = eos_[particles_.material[i]].pressure(density_[i]);
+    particles_.number_density[i] = density_[i] / rho0_[i];  // the VTK field holds rho/rho0
+  });
+}
+
+template <int D>
+void WcsphSolver<D>::advance(double dt) {
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    const auto t = particles_.type[i];
+    if (is_fluid(t)) {
+      particles_.velocity[i] += dt * acceleration_[i];
+      particles_.position[i] += dt * particles_.velocity[i];
+      density_[i] += dt * density_rate_[i];
+    } else if (const int m = particles_.wall_motion[i]; m >= 0) {
+      const auto& motion = motions_[static_cast<std::size_t>(m)];
+      particles_.position[i] = motion.advance(particles_.position[i], dt);
+      particles_.velocity[i] = motion.velocity_at(particles_.position[i]);
+    }
+  });
+}
+
+template <int D>
+void WcsphSolver<D>::check_state() const {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (!is_fluid(particles_.type[i])) continue;
+    if (!particles_.velocity[i].allFinite() || !std::isfinite(density_[i]) || density_[i] <= 0.0)
+      fail("a non-finite velocity or a non-positive density appeared", i);
+  }
+}
+
+template <int D>
+void WcsphSolver<D>::step(double until) {
+  const auto start = std::chrono::steady_clock::now();
+  stats_ = StepStats{};
+  for (std::size_t i = 0; i < particles_.size(); ++i)  // walls move with their motion
+    if (const int m = particles_.wall_motion[i]; m >= 0)
+      particles_.velocity[i] =
+          motions_[static_cast<std::size_t>(m)].velocity_at(particles_.position[i]);
+  find_neighbors();
+  const int every = config_.sph.shepard_interval;
+  if (every > 0 && step_ > 0 && step_ % every == 0) shepard_filter();
+  update_pressure();
+  rates();
+  accelerations();
+  measure_wall_reactions();
+  const auto clipped = clip_to_event(adaptive_step(), until - time_);
+  if (!(clipped.dt > 0.0)) fail("the time step fell to zero", 0);
+  advance(clipped.dt);
+  update_pressure();
+  check_state();
+  dt_ = clipped.dt;
+  time_ = clipped.lands ? until : time_ + clipped.dt;
+  ++step_;
+  stats_.time_step = dt_;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (!is_fluid(particles_.type[i])) continue;
+    const double ratio = density_[i] / rho0_[i];
+    stats_.density_ratio_min = std::min(stats_.density_ratio_min, ratio);
+    stats_.density_ratio_max = std::max(stats_.density_ratio_max, ratio);
+    stats_.max_speed = std::max(stats_.max_speed, particles_.velocity[i].norm());
+  }
+  stats_.other_seconds = seconds_since(start) - stats_.neighbor_seconds;
+}
+
+template class WcsphSolver<2>;
+template class WcsphSolver<3>;
+
+}  // namespace freshflow
