@@ -1,6 +1,7 @@
 #pragma once
 // What one time step reports beside the new state: solver effort and compression.
 
+#include <chrono>
 #include <limits>
 
 namespace freshflow {
@@ -24,5 +25,10 @@ struct StepStats {
   double pressure_seconds = 0.0;
   double other_seconds = 0.0;
 };
+
+/// Seconds of wall time since `start`, for the stages' time split.
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace freshflow

@@ -11,40 +11,12 @@
 
 #include "cases/dam_break_probe.hpp"
 #include "support/cli.hpp"
+#include "support/timeseries.hpp"
 
 namespace freshflow {
 namespace {
 
 using testing::ScratchDir;
-
-/// A timeseries.csv column against time_s.
-std::vector<std::pair<double, double>> read_series(const std::filesystem::path& csv,
-                                                   const std::string& column) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
-  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
-  std::vector<std::pair<double, double>> out;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    for (std::stringstream s(line); std::getline(s, line, ',');) v.push_back(std::stod(line));
-    out.emplace_back(v[0], v[at]);
-  }
-  return out;
-}
-
-/// Linear interpolation of a series at time t.
-double at_time(const std::vector<std::pair<double, double>>& series, double t) {
-  for (std::size_t i = 1; i < series.size(); ++i)
-    if (series[i].first >= t) {
-      const auto [t0, v0] = series[i - 1];
-      const auto [t1, v1] = series[i];
-      return v0 + (t - t0) / (t1 - t0) * (v1 - v0);
-    }
-  return std::nan("");
-}
 
 /// Martin & Moyce's points (T, Z) of cases/reference/martin_moyce_1952.csv for one series.
 std::vector<std::pair<double, double>> martin_moyce(const std::string& series) {
@@ -125,11 +97,11 @@ TEST(DamBreak, WaterFrontFollowsMartinAndMoyce) {
   const auto summary = run_case("cases/verification/dam_break_water.toml", "", scratch);
   ASSERT_EQ(summary["status"], "finished");
   const double a = 0.1, time_scale = std::sqrt(2.0 * 9.81 / a);
-  const auto front = read_series(scratch / "run" / "timeseries.csv", "front_position_m");
+  const auto front = testing::read_series(scratch / "run" / "timeseries.csv", "front_position_m");
   for (const auto& series : {"a_1.125in", "a_2.25in"})
     for (const auto& [big_t, z] : martin_moyce(series)) {
       if (big_t > 3.4) continue;
-      const double z_sim = at_time(front, big_t / time_scale) / a;
+      const double z_sim = testing::at_time(front, big_t / time_scale) / a;
       EXPECT_GE(z_sim, z - 0.1) << series << " T = " << big_t;
       EXPECT_LE(z_sim, z + 0.4) << series << " T = " << big_t;
     }
@@ -146,7 +118,7 @@ TEST(DamBreak, ViscousConcreteIsStableAtTheThesisStepAndSlowerThanWater) {
   const auto summary = run_case(file, "--set run.end_time=0.3", concrete);
   ASSERT_EQ(summary["status"], "finished");
   EXPECT_NEAR(summary["time_step_s"].get<double>(), 1e-3, 1e-12);
-  const auto slow = read_series(concrete / "run" / "timeseries.csv", "front_position_m");
+  const auto slow = testing::read_series(concrete / "run" / "timeseries.csv", "front_position_m");
   const auto water = martin_moyce("a_2.25in");
   const double a = 0.2, scale = std::sqrt(2.0 * 9.81 / a);
   EXPECT_GT(slow.back().second, 0.2 + 0.01) << "the concrete front did not advance";
@@ -158,7 +130,7 @@ TEST(DamBreak, ViscousConcreteIsStableAtTheThesisStepAndSlowerThanWater) {
                                   (t * scale - water[k].first) /
                                   (water[k + 1].first - water[k].first);
     ASSERT_FALSE(std::isnan(z)) << "t = " << t << " is outside the measured range";
-    EXPECT_LT(at_time(slow, t), z * a) << "t = " << t;
+    EXPECT_LT(testing::at_time(slow, t), z * a) << "t = " << t;
   }
   EXPECT_EQ(summary["stray_fluid_particles"].get<long>(), 0);
 }

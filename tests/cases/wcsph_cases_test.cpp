@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/cli.hpp"
+#include "support/timeseries.hpp"
 
 namespace freshflow {
 namespace {
@@ -23,32 +24,6 @@ nlohmann::json run_wcsph(const std::string& file, const std::string& extra,
       scratch);
   EXPECT_EQ(result.code, 0) << result.err;
   return testing::read_json(scratch / "run" / "summary.json");
-}
-
-/// A timeseries.csv column against time_s.
-std::vector<std::pair<double, double>> series(const std::filesystem::path& csv,
-                                              const std::string& column) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
-  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
-  std::vector<std::pair<double, double>> out;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    for (std::stringstream s(line); std::getline(s, line, ',');) v.push_back(std::stod(line));
-    out.emplace_back(v[0], v[at]);
-  }
-  return out;
-}
-
-double at_time(const std::vector<std::pair<double, double>>& s, double t) {
-  for (std::size_t i = 1; i < s.size(); ++i)
-    if (s[i].first >= t)
-      return s[i - 1].second +
-             (t - s[i - 1].first) / (s[i].first - s[i - 1].first) * (s[i].second - s[i - 1].second);
-  return std::nan("");
 }
 
 TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {
@@ -85,7 +60,7 @@ TEST(WcsphDamBreak, WaterFrontFollowsMartinAndMoyceAndWarns) {
       run_wcsph("cases/verification/dam_break_water.toml", "--set run.spacing=0.01", scratch);
   ASSERT_EQ(s["status"], "finished");
   const double a = 0.1, scale = std::sqrt(2.0 * 9.81 / a);
-  const auto front = series(scratch / "run" / "timeseries.csv", "front_position_m");
+  const auto front = testing::read_series(scratch / "run" / "timeseries.csv", "front_position_m");
   std::ifstream in(testing::source_path("cases/reference/martin_moyce_1952.csv"));
   int compared = 0;
   for (std::string line; std::getline(in, line);) {
@@ -95,7 +70,7 @@ TEST(WcsphDamBreak, WaterFrontFollowsMartinAndMoyceAndWarns) {
     char comma;
     fields >> big_t >> comma >> z;
     if (big_t > 3.0) continue;
-    EXPECT_NEAR(at_time(front, big_t / scale) / a, z, 0.3) << line;
+    EXPECT_NEAR(testing::at_time(front, big_t / scale) / a, z, 0.3) << line;
     ++compared;
   }
   EXPECT_GE(compared, 6);

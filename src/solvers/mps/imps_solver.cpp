@@ -12,14 +12,6 @@
 #include "solvers/mps/shear_rate.hpp"
 
 namespace freshflow {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
-
 template <int D>
 ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
     : config_(std::move(config)),

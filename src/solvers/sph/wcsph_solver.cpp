@@ -12,14 +12,6 @@
 #include "solvers/sph/wcsph_particles.hpp"
 
 namespace freshflow {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
-
 template <int D>
 WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
     : config_(std::move(config)),
