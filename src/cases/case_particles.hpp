@@ -18,6 +18,10 @@ struct CaseParticles {
   Box<D> domain;
   std::vector<WallMotion<D>> motions;
   std::optional<Vec<D>> pressure_reference;
+  /// The wall surface each first-layer particle of a fixed wall stands for, in l0^(d-1): 1 on a
+  /// flat lattice wall; a jagged lattice circle has 2 pi R / l0 + pi first-layer particles per
+  /// row for a perimeter of 2 pi R (cases/pipe.cpp). Scales the slip walls' traction.
+  double wall_area_per_particle = 1.0;
 };
 
 }  // namespace freshflow

@@ -56,6 +56,7 @@ CaseParticles<D> build_pipe(const PipeParams& p, double end_time, double spacing
   const double length = p.length > 0.0 ? p.length : p.length_for(end_time, spacing);
   const long top_rows = std::lround(length / spacing);
   const double reach = bulk + layers * spacing;
+  long first_layer = 0;  // first-layer wall particles per row
   for_each_cross_point<D>(p.bulk_radius(), reach, spacing, [&](const Vec<D>& cross) {
     const double r = axis_distance<D>(cross);
     ParticleSeed<D> seed;
@@ -75,6 +76,7 @@ CaseParticles<D> build_pipe(const PipeParams& p, double end_time, double spacing
       return;
     }
     const int layer = static_cast<int>(std::floor((r - bulk) / spacing));
+    first_layer += layer == 0;
     seed.type = layer == 0 ? ParticleType::Wall : ParticleType::DummyWall;
     seed.wall_layer = layer;
     for (long m = -layers; m < top_rows; ++m) {
@@ -83,6 +85,11 @@ CaseParticles<D> build_pipe(const PipeParams& p, double end_time, double spacing
     }
   });
   link_dummy_walls(out.particles, spacing, layers);
+  // The wall's perimeter in spacings over its first-layer particles per row: 1 for the channel's
+  // two walls, about 2 pi R / (2 pi R + pi l0) for a lattice circle (0.92 at 12 spacings across).
+  const double perimeter =
+      D == 2 ? 2.0 : 2.0 * std::numbers::pi * simulated_pipe_radius<D>(p, spacing) / spacing;
+  out.wall_area_per_particle = perimeter / static_cast<double>(first_layer);
   out.domain = bounding_box(out.particles, 2.0 * spacing);
   out.domain.hi[D - 1] += 10.0 * spacing;
   out.motions = {WallMotion<D>::translation(p.piston_speed() * up<D>())};

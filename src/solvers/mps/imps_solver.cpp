@@ -20,7 +20,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
       ops_(config_.run.spacing, config_.mps.number_density_radius * config_.run.spacing,
            config_.mps.laplacian_radius * config_.run.spacing),
       search_(geometry.domain, ops_.max_radius()),
-      friction_(config_.wall_slip),
+      friction_(config_.wall_slip, geometry.wall_area_per_particle),
       gravity_(-config_.run.gravity * up<D>()) {
   // Sort once by cell for memory locality; every later loop walks particles in this order.
   particles_.reorder(cell_order(search_, particles_.position));

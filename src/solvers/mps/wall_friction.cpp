@@ -37,8 +37,8 @@ void WallFriction<D>::update(const Particles<D>& p, const NeighborSearch<D>& nei
                (p.position[i] - p.position[j]);
     if (sum.norm() > 0.0) normal[i] = sum.normalized();
   });
-  // Each wall column (a first-layer particle s and the dummies behind it) hands out one wall
-  // area: its raw total T_s is 1 on a lattice but moves with the fluid's distance from the wall
+  // Each wall column (a first-layer particle s and the dummies behind it) hands out its wall
+  // area (l0^(d-1) on a flat lattice wall, CaseParticles::wall_area_per_particle): its raw total T_s is 1 on a lattice but moves with the fluid's distance from the wall
   // (-12 % for a gap of 0.1 l0) and with its sliding phase (+7 %), so the parts are scaled by
   // 1 / T_s, at most by kMaxScale where the fluid covers a column only partly (a front).
   constexpr double kMaxScale = 2.0;
@@ -55,7 +55,8 @@ void WallFriction<D>::update(const Particles<D>& p, const NeighborSearch<D>& nei
     for (auto j : neighbors.neighbors(i)) {
       if (!decoupled_[j]) continue;
       const double total = column_total[static_cast<std::size_t>(p.pressure_source[j])];
-      share += part(i, j, normal[i]) * std::min(kMaxScale, total > 0.0 ? 1.0 / total : 0.0);
+      share += part(i, j, normal[i]) * area_per_column_ *
+               std::min(kMaxScale, total > 0.0 ? 1.0 / total : 0.0);
     }
     share_[i] = share;
     // The slip law is evaluated at the wall surface: the velocity along the wall extrapolated

@@ -40,7 +40,9 @@ template <int D>
 class WallFriction {
  public:
   WallFriction() = default;
-  explicit WallFriction(WallSlip slip) : slip_(slip) {}
+  /// `area_per_column`: the wall surface (in l0^(d-1)) that one wall column stands for.
+  explicit WallFriction(WallSlip slip, double area_per_column = 1.0)
+      : slip_(slip), area_per_column_(area_per_column) {}
 
   bool active() const { return slip_.active(); }
   const WallSlip& law() const { return slip_; }
@@ -66,6 +68,7 @@ class WallFriction {
 
  private:
   WallSlip slip_;
+  double area_per_column_ = 1.0;
   std::vector<std::uint8_t> decoupled_;
   std::vector<double> drag_;
   std::vector<Vec<D>> drag_rhs_;
