@@ -116,6 +116,16 @@ void ImpsSolver<D>::fail_outside(std::size_t particle, const char* stage) const 
 }
 
 template <int D>
+void ImpsSolver<D>::fail_unconverged(const char* solve, const linalg::SolveReport& report,
+                                     const linalg::SparseSolverParams& params) const {
+  fail(fmt::format("the {0} solve did not converge (relative residual {1:.3g} after {2} "
+                   "iterations; solver.{0}.tolerance = {3:g}, solver.{0}.max_iterations = {4})",
+                   solve, report.relative_residual, report.iterations, params.tolerance,
+                   params.max_iterations),
+       fastest_particle(), "fastest particle");
+}
+
+template <int D>
 void ImpsSolver<D>::find_neighbors(const std::vector<Vec<D>>& x, const char* stage) {
   const auto start = std::chrono::steady_clock::now();
   if (auto escaped = search_.build(x, needs_neighbors_)) fail_outside(*escaped, stage);
@@ -306,12 +316,7 @@ void ImpsSolver<D>::solve_viscosity() {
     stats_.viscosity_iterations += report.iterations;
     ++stats_.picard_iterations;
     if (!report.converged) {
-      fail(fmt::format("the viscosity solve did not converge (relative residual {:.3g} after {} "
-                       "iterations; solver.viscosity.tolerance = {:g}, "
-                       "solver.viscosity.max_iterations = {})",
-                       report.relative_residual, report.iterations, solver.tolerance,
-                       solver.max_iterations),
-           fastest_particle(), "fastest particle");
+      fail_unconverged("viscosity", report, solver);
     }
   }
   if (!motions_.empty()) {
@@ -378,12 +383,7 @@ void ImpsSolver<D>::solve_pressure() {
   stats_.pressure_residual = report.relative_residual;
   stats_.pressure_unknowns = poisson_.unknowns();
   if (!report.converged) {
-    fail(fmt::format("the pressure solve did not converge (relative residual {:.3g} after {} "
-                     "iterations; solver.pressure.tolerance = {:g}, "
-                     "solver.pressure.max_iterations = {})",
-                     report.relative_residual, report.iterations, solver.tolerance,
-                     solver.max_iterations),
-         fastest_particle(), "fastest particle");
+    fail_unconverged("pressure", report, solver);
   }
   // A closed domain's pressure level is arbitrary (fixed at its reference particle): no clamp.
   if (config_.mps.clamp_negative_pressure && !pressure_reference_)

@@ -95,6 +95,9 @@ class ImpsSolver {
   /// (`which` says how the particle was chosen: "particle", "fastest particle"), then `hint`.
   [[noreturn]] void fail(const std::string& what, std::size_t particle,
                          const char* which = "particle", const std::string& hint = "") const;
+  /// A Krylov solve ("viscosity" or "pressure") that did not converge: fail() with its numbers.
+  [[noreturn]] void fail_unconverged(const char* solve, const linalg::SolveReport& report,
+                                     const linalg::SparseSolverParams& params) const;
   /// The fluid particle of the largest (or a non-finite) speed: where a failed solve is named.
   std::size_t fastest_particle() const;
   /// fail() for a particle outside the neighbour search's domain box or at a non-finite place.
