@@ -14,6 +14,8 @@ find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                -fno-omit-frame-pointer -g)
+# Library defects the sanitizers would report on every input (each explained in the file).
+set(FUZZ_COMPILE_FLAGS -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/ubsan_ignorelist.txt)
 
 # The case reader: `freshflow run`'s parse and validation, nothing that builds or runs a case.
 add_executable(case_reader_fuzz case_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/io/case_reader.cpp
@@ -21,7 +23,7 @@ add_executable(case_reader_fuzz case_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/i
                                 ${PROJECT_SOURCE_DIR}/src/io/case_text.cpp)
 target_include_directories(case_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src ${TOMLPP_INCLUDE_DIR})
 target_compile_definitions(case_reader_fuzz PRIVATE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
-target_compile_options(case_reader_fuzz PRIVATE -Wall -Wextra ${FUZZ_FLAGS}
+target_compile_options(case_reader_fuzz PRIVATE -Wall -Wextra ${FUZZ_FLAGS} ${FUZZ_COMPILE_FLAGS}
                        -include ${CMAKE_CURRENT_SOURCE_DIR}/toml_assert.hpp)
 target_link_options(case_reader_fuzz PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(case_reader_fuzz PRIVATE Eigen3::Eigen fmt::fmt)

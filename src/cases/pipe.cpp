@@ -8,14 +8,6 @@
 
 namespace freshflow {
 
-double PipeParams::piston_speed() const {
-  return flow_rate / (std::numbers::pi * radius() * radius());
-}
-
-double PipeParams::length_for(double end_time, double spacing) const {
-  return fill_length + piston_speed() * end_time + 5.0 * spacing;
-}
-
 namespace {
 
 /// Calls f(offset) for every cross-section lattice point within `reach` of the axis: points

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "analysis/pipe_theory.hpp"
@@ -35,9 +36,11 @@ struct PipeParams {
   double radius() const { return 0.5 * diameter; }
   double bulk_radius() const { return radius() - slip_layer_thickness; }
   /// U = Q / (pi R^2), thesis Section 5.3.3.
-  double piston_speed() const;
+  double piston_speed() const { return flow_rate / (std::numbers::pi * radius() * radius()); }
   /// The pipe length needed to hold the fill and the piston's travel over `end_time`.
-  double length_for(double end_time, double spacing) const;
+  double length_for(double end_time, double spacing) const {
+    return fill_length + piston_speed() * end_time + 5.0 * spacing;
+  }
 };
 
 /// Distance of a point from the pipe's axis (the vertical line through the origin).
