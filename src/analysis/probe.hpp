@@ -43,6 +43,9 @@ class Probe {
   virtual void summarize(nlohmann::json& summary) const = 0;
   /// Writes this probe's profiles (CSV) into `dir` at the end of the run.
   virtual void write_profiles(const std::filesystem::path& /*dir*/) const {}
+  /// True once the probe has seen what it measures to its end (the L-flow has stopped): the
+  /// run then ends before run.end_time, as the thesis's runs do (Section 3.6.2).
+  virtual bool finished() const { return false; }
   /// What the user should be warned of, as the run stands (summary.json `warnings`, log.txt).
   virtual std::vector<std::string> warnings() const { return {}; }
   /// Writes everything the next after_step() reads (averaging windows, reference positions,

@@ -5,22 +5,6 @@
 #include <limits>
 
 namespace freshflow {
-namespace {
-
-template <int D, class F>
-void for_each_cell(const IVec<D>& lo, const IVec<D>& hi, F&& f) {  // lo <= k < hi
-  if ((hi.array() <= lo.array()).any()) return;
-  IVec<D> k = lo;
-  while (true) {
-    f(k);
-    int a = 0;
-    while (a < D && ++k[a] >= hi[a]) k[a] = lo[a], ++a;
-    if (a == D) break;
-  }
-}
-
-}  // namespace
-
 int wall_layers_for(double radius_in_spacings) {
   return static_cast<int>(std::floor(radius_in_spacings)) + 1;
 }

@@ -19,6 +19,19 @@ struct CellBox {
   IVec<D> cells;  ///< cells per axis
 };
 
+/// Calls f(k) for every lattice cell index k with lo <= k < hi (per axis), x fastest.
+template <int D, class F>
+void for_each_cell(const IVec<D>& lo, const IVec<D>& hi, F&& f) {
+  if ((hi.array() <= lo.array()).any()) return;
+  IVec<D> k = lo;
+  while (true) {
+    f(k);
+    int a = 0;
+    while (a < D && ++k[a] >= hi[a]) k[a] = lo[a], ++a;
+    if (a == D) break;
+  }
+}
+
 /// The number of lattice cells of width `spacing` across `length` (nearest whole number).
 inline int cells_across(double length, double spacing) {
   return static_cast<int>(std::lround(length / spacing));

@@ -41,7 +41,8 @@ double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsOperat
                            const NeighborSearch<D>& search, const Rheology& law) {
   const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i));
   const Eigen::Matrix<double, D, D> rate = 0.5 * (grad + grad.transpose());
-  const double mu = std::visit([&](const auto& l) { return l.viscosity(shear_rate<D>(grad)); }, law);
+  const double mu = effective_viscosity(
+      law, {shear_rate<D>(grad), p.pressure[i], p.shearing_time[i]});
   const auto& x = p.position[i];
   const double r = std::hypot(x[0], x[1]);
   Vec<D> e_r = Vec<D>::Zero(), e_t = Vec<D>::Zero();

@@ -48,6 +48,7 @@ struct Particles {
   std::vector<std::uint8_t> free_surface;
   std::vector<std::uint8_t> material;
   std::vector<std::int32_t> body;  ///< rigid cluster index, -1 when none
+  std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
 
   std::size_t size() const { return position.size(); }
 
@@ -64,6 +65,7 @@ struct Particles {
     free_surface.push_back(0);
     material.push_back(static_cast<std::uint8_t>(seed.material));
     body.push_back(-1);
+    shearing_time.push_back(0.0);
   }
 
   std::size_t count(ParticleType t) const {
@@ -86,6 +88,7 @@ struct Particles {
     f(std::string_view{"free_surface"}, free_surface, FieldRole::Value);
     f(std::string_view{"material"}, material, FieldRole::Value);
     f(std::string_view{"body"}, body, FieldRole::Value);
+    f(std::string_view{"shearing_time"}, shearing_time, FieldRole::Value);
   }
 
   /// Puts particle order[k] at position k for every field; index fields follow their particles.

@@ -21,6 +21,7 @@ double characteristic_length(const io::CaseConfig& config) {
   if (const auto* column = std::get_if<ColumnParams>(&config.geometry)) return column->height;
   if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) return dam->column_height;
   if (const auto* pipe = std::get_if<PipeParams>(&config.geometry)) return pipe->fill_length;
+  if (const auto* lflow = std::get_if<LFlowParams>(&config.geometry)) return lflow->fill_height;
   return 0.0;
 }
 
@@ -53,8 +54,7 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
   in.gravity = run.gravity;
   in.length = characteristic_length(config);
   in.plastic_viscosity = plastic_viscosity(config.material.rheology);
-  if (const auto* b = std::get_if<RegularizedBingham>(&config.material.rheology))
-    in.yield_stress = b->p.yield_stress;
+  in.yield_stress = unloaded_yield_stress(config.material.rheology);
   in.sound_speed = c0;
   probes.push_back(make_applicability_probe<D>(assess_applicability(in)));
   return std::make_unique<WcsphSolver<D>>(WcsphConfig{run, config.sph, {config.material}, c0},

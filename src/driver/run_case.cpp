@@ -12,6 +12,7 @@
 
 #include "cases/column.hpp"
 #include "cases/dam_break_probe.hpp"
+#include "cases/lflow.hpp"
 #include "cases/pipe.hpp"
 #include "cases/taylor_couette.hpp"
 #include "core/errors.hpp"
@@ -82,6 +83,10 @@ BuiltCase<D> build_case(const io::CaseConfig& config) {
   } else if (const auto* pipe = std::get_if<PipeParams>(&config.geometry)) {
     built.particles = build_pipe<D>(*pipe, config.run.end_time, config.run.spacing, layers);
     built.probes.push_back(make_pipe_probe<D>(*pipe, PipeTheory(pipe_cell<D>(*pipe, config))));
+  } else if (const auto* lflow = std::get_if<LFlowParams>(&config.geometry)) {
+    built.particles = build_lflow<D>(*lflow, config.run.spacing, layers);
+    built.probes.push_back(make_lflow_probe<D>(
+        *lflow, unloaded_yield_stress(config.material.rheology), config.material.density));
   }
   return built;
 }
@@ -223,7 +228,11 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::C
   };
   InterruptGuard interrupts;
   try {
-    while (!schedule.done(solver.step_index(), solver.time())) {
+    auto probes_finished = [&] {
+      return std::any_of(built.probes.begin(), built.probes.end(),
+                         [](const auto& probe) { return probe->finished(); });
+    };
+    while (!schedule.done(solver.step_index(), solver.time()) && !probes_finished()) {
       solver.step(schedule.target(solver.time()));
       for (auto& probe : built.probes) probe->after_step(view());
       summary.add(solver.stats());

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 
 #include "core/errors.hpp"
 
@@ -89,9 +91,12 @@ linalg::SparseSolverParams read_solver(CaseReader& r, const std::string& section
   return p;
 }
 
-/// A length that must hold a whole number (at least 4) of spacings.
-double read_span(CaseReader& r, const std::string& key, double spacing) {
-  const double length = r.real(key, Limits::positive(), "m");
+/// A length that must hold a whole number (at least 4) of spacings; required unless a
+/// `fallback` is given.
+double read_span(CaseReader& r, const std::string& key, double spacing,
+                 std::optional<double> fallback = std::nullopt) {
+  const double length = fallback ? r.real(key, *fallback, Limits::positive(), "m")
+                                 : r.real(key, Limits::positive(), "m");
   const double cells = length / spacing;
   if (cells < 4.0 - 1e-9)
     throw InputError(key,
@@ -104,11 +109,41 @@ double read_span(CaseReader& r, const std::string& key, double spacing) {
   return length;
 }
 
+/// `material.vgm.*`: the simplified VGM law (3.18)-(3.19) with Table 3.3's names. The angles
+/// lie in [0, pi/2] and theta_f + phi < pi/2, so that tan(theta + phi) is finite and positive.
+Vgm read_vgm(CaseReader& r) {
+  Vgm::Params p;
+  p.mu0 = r.real("material.vgm.mu0", Limits::positive(), "Pa s");
+  p.gamma_dot_f = r.real("material.vgm.gamma_dot_f", Limits::positive(), "1/s");
+  p.kappa = r.real("material.vgm.kappa", Limits::non_negative(), "");
+  const auto angle = Limits::between(0.0, std::numbers::pi / 2);
+  p.theta_f = r.real("material.vgm.theta_f", angle, "rad");
+  p.phi = r.real("material.vgm.phi", angle, "rad");
+  if (p.theta_f + p.phi >= std::numbers::pi / 2)
+    throw InputError("material.vgm.phi",
+                     fmt::format("theta_f + phi = {:g} rad must stay below pi/2 (tan(theta + phi) "
+                                 "of (3.19) is infinite there)",
+                                 p.theta_f + p.phi));
+  p.c_w1 = r.real("material.vgm.c_w1", Limits::non_negative(), "Pa");
+  p.pressure_dependence = r.boolean("material.vgm.pressure_dependence", true);
+  return Vgm{p};
+}
+
 /// `material.*`: density and the rheology law with its parameters (models/rheology/).
 Material read_material(CaseReader& r) {
   Material m;
   m.density = r.real("material.density", Limits::positive(), "kg/m3");
-  const auto law = r.choice("material.rheology", "newtonian", {"newtonian", "bingham"});
+  const auto law = r.choice("material.rheology", "newtonian", {"newtonian", "bingham", "vgm"});
+  // A case file may hold both laws' constants, so that `--set material.rheology=...` switches
+  // between them (cases/thesis/lflow_*.toml); the other law's keys are known but unused.
+  if (law == "vgm") {
+    for (const char* key :
+         {"material.plastic_viscosity", "material.yield_stress", "material.regularization"})
+      r.ignore(key);
+    m.rheology = read_vgm(r);
+    return m;
+  }
+  r.ignore("material.vgm");
   const double mu = r.real("material.plastic_viscosity", Limits::positive(), "Pa s");
   if (law == "newtonian") {
     m.rheology = Newtonian{{mu}};
@@ -125,12 +160,17 @@ Material read_material(CaseReader& r) {
 /// `wall.*`: the slip law of the fixed walls (SPEC.md section 5).
 WallSlip read_wall(CaseReader& r) {
   WallSlip w;
+  const bool explicit_none = r.has("wall.slip");
   const auto law = r.choice("wall.slip", "none", {"none", "murata", "tribological"});
   if (law == "none") {
+    // An explicit `wall.slip = "none"` switches a case's slip law off (`--set wall.slip=none`)
+    // and leaves its constants unused; constants without any wall.slip are a forgotten law.
     for (const char* key :
          {"wall.viscous_constant", "wall.slip_yield_stress", "wall.slip_regularization_velocity"})
-      if (r.has(key))
+      if (r.has(key) && !explicit_none)
         throw InputError(key, "is set but wall.slip = \"none\": say which slip law it is for");
+      else
+        r.ignore(key);
     return w;
   }
   w.law = law == "murata" ? WallSlip::Law::Murata : WallSlip::Law::Tribological;
@@ -176,6 +216,34 @@ PipeParams read_pipe(CaseReader& r, const RunParams& run) {
       throw InputError("pipe.probe_heights",
                        fmt::format("{:g} m is not inside the fill (pipe.fill_length = {:g} m)", h,
                                    p.fill_length));
+  return p;
+}
+
+/// The L-flow box (cases/lflow.hpp): every length a whole number of spacings, the fill inside
+/// the vertical room and the horizontal room lower than the fill (else nothing would flow).
+LFlowParams read_lflow(CaseReader& r, const RunParams& run) {
+  LFlowParams p;
+  const double l0 = run.spacing;
+  p.fill_height = read_span(r, "lflow.fill_height", l0);
+  p.vertical_room_length = read_span(r, "lflow.vertical_room_length", l0, p.vertical_room_length);
+  p.width = run.dimension == 3 ? read_span(r, "lflow.width", l0, p.width) : p.width;
+  p.vertical_room_height = read_span(r, "lflow.vertical_room_height", l0, p.vertical_room_height);
+  p.horizontal_room_length =
+      read_span(r, "lflow.horizontal_room_length", l0, p.horizontal_room_length);
+  p.horizontal_room_height =
+      read_span(r, "lflow.horizontal_room_height", l0, p.horizontal_room_height);
+  p.wall_height_above_fill = r.real("lflow.wall_height_above_fill", p.wall_height_above_fill,
+                                    Limits::non_negative(), "m");
+  p.stop_reference_time =
+      r.real("lflow.stop_reference_time", p.stop_reference_time, Limits::positive(), "s");
+  if (p.fill_height > p.vertical_room_height)
+    throw InputError("lflow.fill_height",
+                     fmt::format("{:g} m does not fit in the vertical room ({:g} m high)",
+                                 p.fill_height, p.vertical_room_height));
+  if (p.horizontal_room_height >= p.fill_height)
+    throw InputError("lflow.horizontal_room_height",
+                     fmt::format("{:g} m must be lower than the fill ({:g} m)",
+                                 p.horizontal_room_height, p.fill_height));
   return p;
 }
 
@@ -269,11 +337,12 @@ CaseConfig read_case(CaseReader& reader) {
                                        Limits::above_up_to(0.0, 1.0), "");
   c.pressure_solver = read_solver(reader, "solver.pressure", "bicgstab");
   c.geometry_kind =
-      reader.choice("geometry.kind", {"column", "dam_break", "taylor_couette", "pipe"});
+      reader.choice("geometry.kind", {"column", "dam_break", "taylor_couette", "pipe", "lflow"});
   if (c.geometry_kind == "column") c.geometry = read_column(reader, c.run);
   if (c.geometry_kind == "dam_break") c.geometry = read_dam_break(reader, c.run);
   if (c.geometry_kind == "taylor_couette") c.geometry = read_taylor_couette(reader, c);
   if (c.geometry_kind == "pipe") c.geometry = read_pipe(reader, c.run);
+  if (c.geometry_kind == "lflow") c.geometry = read_lflow(reader, c.run);
   reader.finish();
   return c;
 }

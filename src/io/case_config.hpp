@@ -7,6 +7,7 @@
 
 #include "cases/column.hpp"
 #include "cases/dam_break.hpp"
+#include "cases/lflow.hpp"
 #include "cases/pipe.hpp"
 #include "cases/taylor_couette.hpp"
 #include "core/run_params.hpp"
@@ -20,7 +21,7 @@
 namespace freshflow::io {
 
 using GeometryParams =
-    std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams, PipeParams>;
+    std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams, PipeParams, LFlowParams>;
 
 struct CaseConfig {
   RunParams run;

@@ -38,6 +38,14 @@ std::string pipe_case(const std::string& pipe_keys, const std::string& wall_keys
 }
 const std::string kPipe = "diameter = 0.1\nfill_length = 0.3\n";
 
+/// A small L-flow case with a VGM mortar whose [material.vgm] section is `vgm_keys`.
+std::string vgm_case(const std::string& vgm_keys, const std::string& fill = "0.25") {
+  return "[run]\nspacing = 0.01\ntime_step = 0.001\nend_time = 0.01\n"
+         "[material]\ndensity = 2065.0\nrheology = \"vgm\"\n[material.vgm]\n" +
+         vgm_keys + "[geometry]\nkind = \"lflow\"\n[lflow]\nfill_height = " + fill + "\n";
+}
+const std::string kVgmRest = "mu0 = 85.4\ngamma_dot_f = 0.192\nphi = 0.096\nc_w1 = 198.0\n";
+
 struct BadCase {
   const char* name;
   std::string override_or_file;  ///< a --set assignment, or a whole file when it has a newline
@@ -143,7 +151,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"smoothing_length_too_small", "sph.smoothing_length=0.9", "sph.smoothing_length"},
         BadCase{"smoothing_length_too_large", "sph.smoothing_length=2.5", "sph.smoothing_length"},
         BadCase{"tait_gamma_one", "sph.gamma=1", "sph.gamma"},
-        BadCase{"tait_gamma_below_one", "sph.gamma=0.5", "sph.gamma"}),
+        BadCase{"tait_gamma_below_one", "sph.gamma=0.5", "sph.gamma"},
+        BadCase{"vgm_angle_above_right", vgm_case("kappa = 1.9\ntheta_f = 1.7\n" + kVgmRest),
+                "material.vgm.theta_f"},
+        BadCase{"vgm_negative_angle", vgm_case("kappa = 1.9\ntheta_f = -0.1\n" + kVgmRest),
+                "material.vgm.theta_f"},
+        BadCase{"vgm_angles_sum_to_right",
+                vgm_case("kappa = 1.9\ntheta_f = 1.0\nmu0 = 85.4\ngamma_dot_f = 0.192\n"
+                         "phi = 0.6\nc_w1 = 198.0\n"),
+                "material.vgm.phi"},
+        BadCase{"vgm_negative_kappa", vgm_case("kappa = -1.9\ntheta_f = 0.132\n" + kVgmRest),
+                "material.vgm.kappa"},
+        BadCase{"vgm_zero_failure_rate",
+                vgm_case("kappa = 1.9\ntheta_f = 0.132\nmu0 = 85.4\ngamma_dot_f = 0.0\n"
+                         "phi = 0.096\nc_w1 = 198.0\n"),
+                "material.vgm.gamma_dot_f"},
+        BadCase{"lflow_overfilled",
+                vgm_case("kappa = 1.9\ntheta_f = 0.132\n" + kVgmRest, "0.8"),
+                "lflow.fill_height"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(BadCase, UnreadableFileIsNamed) {

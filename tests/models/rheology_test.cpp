@@ -10,20 +10,23 @@ namespace freshflow {
 namespace {
 
 std::vector<Rheology> every_law() {
+  // VGM with Table 3.3's series 2 constants.
   return {Newtonian{{2.5}}, RegularizedBingham{{50.0, 200.0, 100.0}},
-          RegularizedBingham{{50.0, 0.0, 100.0}}};
+          RegularizedBingham{{50.0, 0.0, 100.0}},
+          Vgm{{85.4, 0.192, 1.9, 0.132, 0.096, 198.0, true}}};
 }
 
 TEST(Rheology, EveryLawHasAMonotoneStressAndAPositiveViscosity) {
+  // At a fixed state (a pressure of 5 kPa, just entering shear failure).
   for (const auto& law : every_law()) {
     std::visit(
         [](const auto& l) {
           double previous = -1.0;
           for (double rate = 1e-8; rate < 1e4; rate *= 1.3) {
-            const double tau = l.stress(rate);
-            EXPECT_GT(l.viscosity(rate), 0.0) << l.name;
-            EXPECT_GT(tau, previous) << l.name << " at " << rate << " 1/s";
-            previous = tau;
+            const double mu = effective_viscosity(l, {rate, 5000.0, 0.0});
+            EXPECT_GT(mu, 0.0) << l.name;
+            EXPECT_GT(mu * rate, previous) << l.name << " at " << rate << " 1/s";
+            previous = mu * rate;
           }
         },
         law);
@@ -59,6 +62,7 @@ TEST(Rheology, RegularizedBinghamIsFiniteAtRest) {
 TEST(Rheology, PlasticViscosityOfEachLaw) {
   EXPECT_DOUBLE_EQ(plastic_viscosity(Newtonian{{2.5}}), 2.5);
   EXPECT_DOUBLE_EQ(plastic_viscosity(RegularizedBingham{{50.0, 200.0, 100.0}}), 50.0);
+  EXPECT_DOUBLE_EQ(plastic_viscosity(Vgm{{85.4, 0.192, 1.9, 0.132, 0.096, 198.0, true}}), 85.4);
 }
 
 }  // namespace

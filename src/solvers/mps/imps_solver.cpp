@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "models/rheology/shearing_clock.hpp"
 #include "solvers/mps/pressure_gradient.hpp"
 #include "solvers/mps/shear_rate.hpp"
 
@@ -174,7 +175,9 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
     std::visit(
         [&](const auto& law) {
           for_each_index(particles_.size(), [&](std::size_t i) {
-            if (particles_.material[i] == m) viscosity_[i] = law.viscosity(shear_rate_[i]);
+            if (particles_.material[i] == m)
+              viscosity_[i] = effective_viscosity(
+                  law, {shear_rate_[i], particles_.pressure[i], particles_.shearing_time[i]});
           });
         },
         config_.materials[m].rheology);
@@ -434,6 +437,7 @@ void ImpsSolver<D>::step() {
   solve_pressure();
   correct();
   check_state();
+  advance_shearing_time(particles_, shear_rate_, config_.materials, config_.run.time_step);
   time_ += config_.run.time_step;
   ++step_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

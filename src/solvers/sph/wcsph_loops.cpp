@@ -75,7 +75,8 @@ void WcsphSolver<D>::rates() {
           const double ceiling = std::max(cap, plastic_viscosity(config_.materials[m].rheology));
           for_each_index(particles_.size(), [&](std::size_t i) {
             if (particles_.material[i] != m || !is_fluid(type[i])) return;
-            const double mu = law.viscosity(shear_rate_[i]);
+            const double mu = effective_viscosity(
+                law, {shear_rate_[i], particles_.pressure[i], particles_.shearing_time[i]});
             viscosity_[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
           });
         },

@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "models/rheology/shearing_clock.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"
 
@@ -104,7 +105,7 @@ std::vector<std::string> WcsphSolver<D>::warnings() const {
   for (const auto& m : config_.materials) {
     const double plastic = plastic_viscosity(m.rheology);
     const double zero_shear =
-        std::visit([](const auto& law) { return law.viscosity(0.0); }, m.rheology);
+        effective_viscosity(m.rheology, {});  // at rest, unloaded
     if (zero_shear > std::max(cap, plastic))
       out.push_back(fmt::format(
           "WCSPH: the effective viscosity is capped at {:g} Pa s (sph.viscosity_cap; the "
@@ -190,6 +191,7 @@ void WcsphSolver<D>::step(double until) {
   advance(clipped.dt);
   update_pressure();
   check_state();
+  advance_shearing_time(particles_, shear_rate_, config_.materials, clipped.dt);
   dt_ = clipped.dt;
   time_ = clipped.lands ? until : time_ + clipped.dt;
   ++step_;

@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""Writes cases/thesis/lflow_s{1,2,3}_h{25,50,75}.toml from the thesis's tables as transcribed in
+../shared/reference/thesis.json (mortar_lflow: Table 3.3's Bingham, VGM and Murata constants,
+Section 3.5.2's box, Table 3.4's 10 mm and 1 ms), so that no number is typed twice.
+
+    tools/make_lflow_cases.py [THESIS_JSON] [OUT_DIR]
+"""
+import json
+import pathlib
+import sys
+
+root = pathlib.Path(__file__).resolve().parent.parent
+source = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else root.parent / "shared/reference/thesis.json"
+out_dir = pathlib.Path(sys.argv[2]) if len(sys.argv) > 2 else root / "cases/thesis"
+lflow = json.loads(source.read_text())["mortar_lflow"]
+
+TEMPLATE = """\
+# Mortar L-flow test, series {series} (w/c {w_c}, flow table {flow_table} mm), filled {height_cm} cm
+# (thesis Sections 3.5-3.6, Tables 3.3-3.5; docs/lflow.md). Written by tools/make_lflow_cases.py
+# from ../shared/reference/thesis.json.
+#
+# As the thesis ran it: 3D, 10 mm, I-MPS at 1 ms, regularized Bingham, Murata's slip (3.20).
+#   WCSPH:            --set run.method=wcsph
+#   VGM (3.18-3.19):  --set material.rheology=vgm   (its constants are below)
+#   without slip:     --set wall.slip=none
+#   2D mid-plane:     --set run.dimension=2
+# Experiment at 25 cm: final distance {exp_distance}, stop {exp_stop}.
+# The run ends when the flow stops (stop_time_s, SPEC.md) or at run.end_time.
+
+[run]
+method = "imps"
+dimension = 3
+spacing = {spacing}           # m, Table 3.4
+time_step = {time_step}         # s, I-MPS (Table 3.4); WCSPH's adaptive step stays below it
+end_time = 10.0           # s; the experiments stop within 3.0-6.5 s
+output_interval = 0.1     # s
+
+[material]
+density = {density}          # kg/m3, Table 3.2
+rheology = "bingham"
+plastic_viscosity = {mu_b}  # Pa s, Table 3.3
+yield_stress = {tau_b}      # Pa, Table 3.3
+# material.regularization: the default (docs/imps.md), the same for every case
+
+[material.vgm]            # Table 3.3, used with material.rheology = "vgm"
+mu0 = {mu0}
+gamma_dot_f = {gamma_dot_f}
+kappa = {kappa}
+theta_f = {theta_f}
+phi = {phi}
+c_w1 = {c_w1}
+
+[wall]                    # Murata's boundary slippage resistance tau = alpha V + A (3.20)
+slip = "murata"
+viscous_constant = {alpha}  # alpha, Pa s/m, Table 3.3
+slip_yield_stress = {A}     # A, Pa, Table 3.3
+
+[geometry]
+kind = "lflow"
+
+[lflow]
+fill_height = {fill}      # m
+"""
+
+for number, s in lflow["series"].items():
+    for fill in lflow["fill_heights_m"]:
+        height_cm = round(fill * 100)
+        if "exp_stop_time_s_h25" in s:
+            exp_stop = f"{s['exp_stop_time_s_h25']} s"
+        else:
+            exp_stop = f"none (reaches the room's end at {s['exp_reaches_end_time_s_h25']} s)"
+        text = TEMPLATE.format(
+            series=number, w_c=s["w_c"], flow_table=s["flow_table_mm"], height_cm=height_cm,
+            exp_distance=f"{s['exp_final_distance_m_h25']} m", exp_stop=exp_stop,
+            spacing=lflow["particle_spacing_m"], time_step=lflow["imps_time_step_s"],
+            density=s["density"], mu_b=s["bingham"]["plastic_viscosity"],
+            tau_b=s["bingham"]["yield_stress"], alpha=s["murata_bsr"]["alpha_pa_s_per_m"],
+            A=s["murata_bsr"]["A_pa"], fill=fill, **s["vgm"])
+        path = out_dir / f"lflow_s{number}_h{height_cm}.toml"
+        path.write_text(text)
+        print(path.relative_to(root))
