@@ -160,17 +160,19 @@ Material read_material(CaseReader& r) {
 /// `wall.*`: the slip law of the fixed walls (SPEC.md section 5).
 WallSlip read_wall(CaseReader& r) {
   WallSlip w;
-  const bool explicit_none = r.has("wall.slip");
-  const auto law = r.choice("wall.slip", "none", {"none", "murata", "tribological"});
-  if (law == "none") {
-    // An explicit `wall.slip = "none"` switches a case's slip law off (`--set wall.slip=none`)
-    // and leaves its constants unused; constants without any wall.slip are a forgotten law.
+  const bool law_given = r.has("wall.slip");
+  const auto law = r.choice("wall.slip", "none", {"none", "murata", "tribological", "free"});
+  if (law == "none" || law == "free") {
+    if (law == "free") w.law = WallSlip::Law::Free;
+    // A given `wall.slip = "none"` (or "free") switches a case's slip law off, e.g. by
+    // `--set wall.slip=none`, and leaves its constants unused; constants without any
+    // wall.slip are a forgotten law.
     for (const char* key :
-         {"wall.viscous_constant", "wall.slip_yield_stress", "wall.slip_regularization_velocity"})
-      if (r.has(key) && !explicit_none)
-        throw InputError(key, "is set but wall.slip = \"none\": say which slip law it is for");
-      else
-        r.ignore(key);
+         {"wall.viscous_constant", "wall.slip_yield_stress", "wall.slip_regularization_velocity"}) {
+      if (r.has(key) && !law_given)
+        throw InputError(key, "is set but wall.slip is not: say which slip law it is for");
+      r.ignore(key);
+    }
     return w;
   }
   w.law = law == "murata" ? WallSlip::Law::Murata : WallSlip::Law::Tribological;
@@ -180,7 +182,8 @@ WallSlip read_wall(CaseReader& r) {
                                      Limits::positive(), "m/s");
   if (w.viscous_constant == 0.0 && w.yield_stress == 0.0)
     throw InputError("wall.viscous_constant",
-                     "and wall.slip_yield_stress are both 0: the wall would be frictionless");
+                     "and wall.slip_yield_stress are both 0: for a frictionless wall say "
+                     "wall.slip = \"free\"");
   return w;
 }
 

@@ -9,6 +9,9 @@
 // traction is tau = k_eff V with k_eff = k + tau_0 / max(V, V_reg), which is k V + tau_0 for a
 // sliding wall (V >= V_reg) and a stiff linear drag tau_0 / V_reg that holds the material
 // practically at rest below it (`wall.slip_regularization_velocity`, V_reg).
+//
+// `free` is the frictionless wall (k = tau_0 = 0): it transmits no tangential stress at all,
+// which is what the thesis's L-flow runs "without BSR" amount to (docs/lflow.md).
 
 #include <algorithm>
 #include <string>
@@ -16,7 +19,7 @@
 namespace freshflow {
 
 struct WallSlip {
-  enum class Law { None, Murata, Tribological };
+  enum class Law { None, Murata, Tribological, Free };
   Law law = Law::None;
   double viscous_constant = 0.0;  ///< k: alpha (3.20) or eta_L (5.1), Pa s/m
   double yield_stress = 0.0;      ///< tau_0: A (3.20) or tau_L0 (5.1), Pa
@@ -43,6 +46,8 @@ inline std::string to_string(WallSlip::Law law) {
       return "murata";
     case WallSlip::Law::Tribological:
       return "tribological";
+    case WallSlip::Law::Free:
+      return "free";
     default:
       return "none";
   }

@@ -1,0 +1,107 @@
+// The L-flow box (geometry `lflow`, docs/lflow.md): its lattice walls follow the L, the probe's
+// stop rule ends the run, and the walls' resistance orders the run-out (no-slip < Murata's slip
+// < frictionless) as the physics demands.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cases/lflow.hpp"
+#include "support/cli.hpp"
+#include "support/timeseries.hpp"
+
+namespace freshflow {
+namespace {
+
+using testing::ScratchDir;
+
+/// Is x (a point of the 2D box) inside the L: the vertical room or the horizontal room?
+bool inside_l(const LFlowParams& p, const Vec<2>& x) {
+  const bool vertical = x[0] > 0 && x[0] < p.vertical_room_length && x[1] > 0;
+  const bool horizontal = x[0] > 0 && x[0] < p.gate_x() + p.horizontal_room_length && x[1] > 0 &&
+                          x[1] < p.horizontal_room_height;
+  return vertical || horizontal;
+}
+
+TEST(LFlowBox, WallsFollowTheLAndTheFluidFillsTheVerticalRoom) {
+  const LFlowParams p;  // the thesis's box, filled 25 cm
+  const double l0 = 0.01;
+  const int layers = 5;
+  const auto built = build_lflow<2>(p, l0, layers);
+  const auto& q = built.particles;
+  EXPECT_EQ(q.count(ParticleType::Fluid), 12u * 25u);
+  double top = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto& x = q.position[i];
+    if (q.type[i] == ParticleType::Fluid) {
+      EXPECT_TRUE(x[0] < p.vertical_room_length && x[1] < p.fill_height) << x.transpose();
+      continue;
+    }
+    EXPECT_FALSE(inside_l(p, x)) << "a wall particle inside the box at " << x.transpose();
+    top = std::max(top, x[1]);
+    // Layer k lies (k + 1/2) l0 outside the inside along its worst axis: the first layer touches.
+    if (q.wall_layer[i] == 0) {
+      bool touches = false;
+      for (const Vec<2>& d : {Vec<2>(l0, 0), Vec<2>(-l0, 0), Vec<2>(0, l0), Vec<2>(0, -l0),
+                             Vec<2>(l0, l0), Vec<2>(-l0, l0), Vec<2>(l0, -l0), Vec<2>(-l0, -l0)})
+        touches = touches || inside_l(p, x + d);
+      EXPECT_TRUE(touches) << "first layer not at the surface: " << x.transpose();
+    }
+  }
+  EXPECT_NEAR(top, p.fill_height + p.wall_height_above_fill - 0.5 * l0, 1e-9);  // walls' top
+  // The ceiling: above the horizontal room, layers deep, from the gate to the end wall.
+  int ceiling = 0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    ceiling += q.type[i] != ParticleType::Fluid && q.position[i][0] > 0.2 &&
+               q.position[i][0] < 0.7 && q.position[i][1] > p.horizontal_room_height &&
+               q.position[i][1] < p.horizontal_room_height + layers * l0;
+  EXPECT_EQ(ceiling, 50 * layers);
+}
+
+struct LFlowResult {
+  nlohmann::json summary;
+  std::vector<std::pair<double, double>> distance;  ///< flow_distance_m over time
+};
+
+/// Series 1 (the stiffest mortar) filled 25 cm, in 2D, with `extra` settings.
+LFlowResult run_series1(const std::string& name, const std::string& extra) {
+  ScratchDir scratch("lflow_" + name);
+  const auto result = testing::run_freshflow(
+      "run " + testing::source_path("cases/thesis/lflow_s1_h25.toml") +
+          " --set run.dimension=2 --threads 1 --out " + (scratch / "run").string() + " " + extra,
+      scratch);
+  EXPECT_EQ(result.code, 0) << result.err;
+  return {testing::read_json(scratch / "run" / "summary.json"),
+          testing::read_series(scratch / "run" / "timeseries.csv", "flow_distance_m")};
+}
+
+TEST(LFlowRun, NoSlipStopsAndTheRunEndsThere) {
+  const auto s = run_series1("noslip", "--set wall.slip=none").summary;
+  ASSERT_FALSE(s["stop_time_s"].is_null()) << "the stiff mortar between no-slip walls must stop";
+  const double stop = s["stop_time_s"].get<double>();
+  EXPECT_GE(stop, 0.5);  // SPEC.md: looked for after 0.5 s ...
+  // ... and held 0.5 s, after which the run ends (within a step).
+  EXPECT_NEAR(s["simulated_time_s"].get<double>(), stop + 0.5, 1.5e-3);
+  EXPECT_LT(s["final_flow_distance_m"].get<double>(), 0.1);
+  EXPECT_FALSE(s["reached_end"].get<bool>());
+}
+
+TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistance) {
+  // At 1.5 s: between no-slip walls the mortar shears at the walls with its yield stress
+  // (1112.6 Pa), with Murata's slip it slides at 7.1 Pa + 1315.7 Pa s/m V, and between
+  // frictionless walls nothing holds it: the distance must grow in that order.
+  const std::string until = "--set run.end_time=1.5 ";
+  const auto none = run_series1("order_none", until + "--set wall.slip=none");
+  const auto murata = run_series1("order_murata", until);
+  const auto free = run_series1("order_free", until + "--set wall.slip=free");
+  // A run that stopped earlier ended there: its distance is then its last one.
+  auto at = [](const LFlowResult& r) {
+    return r.distance.back().first < 1.5 - 1e-6 ? r.distance.back().second
+                                                 : testing::at_time(r.distance, 1.5 - 1e-6);
+  };
+  EXPECT_LT(at(none) + 0.02, at(murata));
+  EXPECT_LT(at(murata) + 0.02, at(free));
+}
+
+}  // namespace
+}  // namespace freshflow
