@@ -4,6 +4,8 @@
 // L-flow (Fig. 3.12). Not a timed test: numbers for docs/performance.md.
 //
 //   build/bench/method_comparison_bench [--threads N] [--simulated SECONDS] [--case FILE]
+//                                       [--set KEY=VALUE ...]
+// e.g. the L-flow of issue 8: --case cases/thesis/lflow_s2_h25.toml --set run.dimension=2
 
 #include <fmt/core.h>
 
@@ -12,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "driver/run_case.hpp"
 
@@ -22,12 +25,14 @@ struct Measured {
   double simulated = 0.0, wall = 0.0, mean_step = 0.0;
 };
 
-Measured run(const std::string& file, const std::string& method, double simulated, int threads) {
+Measured run(const std::string& file, const std::string& method, double simulated, int threads,
+             const std::vector<std::string>& sets) {
   const auto out = std::filesystem::temp_directory_path() / ("freshflow_method_bench_" + method);
   freshflow::RunOptions options;
   options.case_path = file;
   options.overrides = {"run.method=" + method, fmt::format("run.end_time={}", simulated),
                        "run.output_interval=1000", "run.checkpoint_interval=1000"};
+  options.overrides.insert(options.overrides.end(), sets.begin(), sets.end());
   options.out_dir = out.string();
   options.overwrite = true;
   options.threads = threads;
@@ -46,13 +51,15 @@ int main(int argc, char** argv) {
   double simulated = 0.1;
   std::string file =
       std::string(FRESHFLOW_SOURCE_DIR) + "/cases/verification/dam_break_viscous.toml";
+  std::vector<std::string> sets;
   for (int k = 1; k + 1 < argc; ++k) {
     if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
     if (!std::strcmp(argv[k], "--simulated")) simulated = std::atof(argv[k + 1]);
     if (!std::strcmp(argv[k], "--case")) file = argv[k + 1];
+    if (!std::strcmp(argv[k], "--set")) sets.emplace_back(argv[k + 1]);
   }
-  const auto imps = run(file, "imps", simulated, threads);
-  const auto wcsph = run(file, "wcsph", simulated, threads);
+  const auto imps = run(file, "imps", simulated, threads, sets);
+  const auto wcsph = run(file, "wcsph", simulated, threads, sets);
   fmt::print("{:<7} {:>9} {:>7} {:>11} {:>9} {:>14}\n", "method", "particles", "steps", "mean dt s",
              "wall s", "wall s / sim s");
   for (const auto& [name, m] : {std::pair{"imps", imps}, std::pair{"wcsph", wcsph}})

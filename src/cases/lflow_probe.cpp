@@ -58,9 +58,9 @@ class LFlowProbe final : public Probe<D> {
   bool finished() const override { return !std::isnan(stop_time_); }
 
   std::vector<std::string> columns() const override {
-    return {"flow_distance_m", "max_fluid_speed_m_s", "bottom_pressure_pa"};
+    return {"flow_distance_m", "bottom_pressure_pa"};  // the run writes max_speed_m_s
   }
-  std::vector<double> values() const override { return {distance_, speed_, bottom_pressure_}; }
+  std::vector<double> values() const override { return {distance_, bottom_pressure_}; }
 
   void summarize(nlohmann::json& s) const override {
     s["final_flow_distance_m"] = distance_;
