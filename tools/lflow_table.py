@@ -38,8 +38,10 @@ thesis = {}
 if pathlib.Path(args.thesis).exists():
     thesis = json.loads(pathlib.Path(args.thesis).read_text())["mortar_lflow"]["series"]
 
-THESIS_KEY = {("wcsph", "none"): "wcsph_no_bsr", ("wcsph", "murata"): "wcsph_bsr",
-              ("imps", "none"): "imps_no_bsr", ("imps", "murata"): "imps_bsr"}
+# The thesis's runs "without BSR" ("0" in Table 3.5) are compared with our frictionless walls
+# (`free`), not with no-slip walls (docs/lflow.md, "Slip").
+THESIS_KEY = {("wcsph", "free"): "wcsph_no_bsr", ("wcsph", "murata"): "wcsph_bsr",
+              ("imps", "free"): "imps_no_bsr", ("imps", "murata"): "imps_bsr"}
 rows = []
 for series in args.series.split(","):
     for height in args.heights.split(","):
@@ -63,7 +65,7 @@ for series in args.series.split(","):
                     s = json.loads(summary_path.read_text())
                     ref = thesis.get(series, {})
                     exp = ref.get("exp_final_distance_m_h25") if height == "25" else None
-                    th = ref.get("thesis_numerical_final_distance_m_h25", {}).get(THESIS_KEY[(method, slip)]) \
+                    th = ref.get("thesis_numerical_final_distance_m_h25", {}).get(THESIS_KEY.get((method, slip))) \
                         if height == "25" and rheology == "bingham" else None
                     d = s["final_flow_distance_m"]
                     err = f"{abs(d - exp) / exp * 100:.0f} %" if exp else ""
