@@ -33,6 +33,7 @@
 #include "core/particles.hpp"
 #include "models/walls/wall_slip.hpp"
 #include "solvers/mps/mps_operators.hpp"
+#include "solvers/slip_wall_area.hpp"
 
 namespace freshflow {
 
@@ -48,9 +49,7 @@ class WallFriction {
   const WallSlip& law() const { return slip_; }
 
   /// Whether particle j is part of a slipping wall: a fixed wall (moving walls are no-slip).
-  static bool slipping(const Particles<D>& p, std::size_t j) {
-    return is_wall(p.type[j]) && p.wall_motion[j] < 0;
-  }
+  static bool slipping(const Particles<D>& p, std::size_t j) { return is_slipping_wall(p, j); }
 
   /// Shares f_i, normals n_i and the drag of this step from r^n and u^n.
   void update(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
