@@ -57,7 +57,7 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
     in.yield_stress = b->p.yield_stress;
   in.sound_speed = c0;
   probes.push_back(make_applicability_probe<D>(assess_applicability(in)));
-  return std::make_unique<WcsphSolver<D>>(WcsphConfig{run, config.sph, {config.material}, c0},
+  return std::make_unique<WcsphSolver<D>>(WcsphConfig{run, config.sph, {config.material}, c0, config.wall},
                                           std::move(particles));
 }
 

@@ -256,10 +256,6 @@ CaseConfig read_case(CaseReader& reader) {
   c.run = read_run(reader);
   c.material = read_material(reader);
   c.wall = read_wall(reader);
-  if (c.wall.active() && c.run.method == "wcsph")
-    throw InputError("wall.slip",
-                     "slip walls are built for run.method = \"imps\" only so far; WCSPH would "
-                     "treat the wall as no-slip");
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);
   c.viscosity_solver = read_solver(reader, "solver.viscosity", "cg");

@@ -36,7 +36,8 @@ void WcsphSolver<D>::shepard_filter() {
 }
 
 /// Velocity gradient G = [sum_j V_j (u_j - u_i) grad W^T] [sum_j V_j (x_j - x_i) grad W^T]^-1
-/// (the corrected SPH gradient, exact for a linear field; walls take part with their velocity),
+/// (the corrected SPH gradient, exact for a linear field; no-slip walls take part with their
+/// velocity, slipping walls do not: their velocity is not the fluid's at the wall),
 /// its shear rate (3.16) and the effective viscosity; and the continuity equation (3.4)
 /// over the fluid neighbours (walls left out: docs/wcsph.md, "Walls").
 template <int D>
@@ -45,12 +46,14 @@ void WcsphSolver<D>::rates() {
   const auto& x = particles_.position;
   const auto& u = particles_.velocity;
   const auto& type = particles_.type;
+  const auto& slipping = slip_.slipping();
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!is_fluid(type[i])) return;
     Mat moment = Mat::Zero(), flux = Mat::Zero();
     double drho = 0.0;
     for (auto j : search_.neighbors(i)) {
       if (!is_fluid(type[j]) && !is_repulsive_wall(type[j])) continue;
+      if (!slipping.empty() && slipping[j]) continue;
       const Vec<D> r_ij = x[i] - x[j];
       const Vec<D> grad = kernel_.gradient(r_ij);
       const Vec<D> u_ij = u[i] - u[j];
@@ -66,6 +69,7 @@ void WcsphSolver<D>::rates() {
       g = std::abs(moment.determinant()) < 1e-6 * std::pow(scale / D, D)
               ? flux
               : Mat(flux * moment.inverse());
+    velocity_gradient_[i] = g;
     shear_rate_[i] = freshflow::shear_rate<D>(g);
   });
   const double cap = config_.sph.viscosity_cap;
@@ -88,6 +92,7 @@ void WcsphSolver<D>::accelerations() {
   const auto& u = particles_.velocity;
   const auto& p = particles_.pressure;
   const auto& type = particles_.type;
+  const auto& slipping = slip_.slipping();
   const double h = kernel_.h;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!is_fluid(type[i])) return;
@@ -103,14 +108,21 @@ void WcsphSolver<D>::accelerations() {
         a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
         a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[j], density_[j],
                                   r_ij, u_ij, grad, h);
-      } else {  // a wall particle: no-slip with its own velocity, the fluid's viscosity
-        a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
-                                  r_ij, u_ij, grad, h);
-        a += wall_.acceleration<D>(r_ij);
+      } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
+                // viscosity, and Monaghan's repulsion
+        if (slipping.empty() || !slipping[j]) {
+          a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
+                                    r_ij, u_ij, grad, h);
+          a += wall_.acceleration<D>(r_ij);
+        } else {  // a slipping wall: its pressure, extrapolated from the fluid; its smooth
+                  // repulsion below and its traction in advance() (slip_wall.hpp)
+          a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], rho0_[j], grad);
+        }
       }
       const double r2 = r_ij.squaredNorm() + 0.01 * h * h;
       courant = std::max(courant, std::abs(h * u_ij.dot(r_ij) / r2));
     }
+    if (!slipping.empty()) a += slip_.repulsion()[i];
     acceleration_[i] = a;
     courant_term_[i] = courant;
   });

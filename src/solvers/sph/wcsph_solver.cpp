@@ -22,6 +22,7 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
                                             : config_.sound_speed * config_.sound_speed / 40.0,
             config_.sph.wall_cutoff * config_.run.spacing, config_.sph.wall_p1,
             config_.sph.wall_p2},
+      slip_(config_.wall_slip, geometry.wall_area_per_particle),
       search_(geometry.domain, kernel_.support()),
       gravity_(-config_.run.gravity * up<D>()) {
   particles_.reorder(cell_order(search_, particles_.position));
@@ -44,6 +45,7 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
   density_rate_.assign(n, 0.0);
   viscosity_.assign(n, 0.0);
   shear_rate_.assign(n, 0.0);
+  velocity_gradient_.assign(n, Eigen::Matrix<double, D, D>::Zero());
   acceleration_.assign(n, Vec<D>::Zero());
   courant_term_.assign(n, 0.0);
   reactions_.assign(motions_.size(), WallReaction<D>{});
@@ -62,6 +64,7 @@ void WcsphSolver<D>::set_particle_constants() {
     mass_[i] = rho0_[i] * volume;
     needs_neighbors_[i] = is_fluid(particles_.type[i]);
   }
+  slip_.mark(particles_);
 }
 
 template <int D>
@@ -148,9 +151,12 @@ void WcsphSolver<D>::update_pressure() {
 template <int D>
 void WcsphSolver<D>::advance(double dt) {
   for_each_index(particles_.size(), [&](std::size_t i) {
+    if (is_fluid(particles_.type[i])) particles_.velocity[i] += dt * acceleration_[i];
+  });
+  slip_.apply(dt, particles_, particles_.velocity);
+  for_each_index(particles_.size(), [&](std::size_t i) {
     const auto t = particles_.type[i];
     if (is_fluid(t)) {
-      particles_.velocity[i] += dt * acceleration_[i];
       particles_.position[i] += dt * particles_.velocity[i];
       density_[i] += dt * density_rate_[i];
     } else if (const int m = particles_.wall_motion[i]; m >= 0) {
@@ -159,6 +165,30 @@ void WcsphSolver<D>::advance(double dt) {
       particles_.velocity[i] = motion.velocity_at(particles_.position[i]);
     }
   });
+}
+
+/// The pressure of the wall particles, for the outputs and the slipping walls' pressure term: the
+/// kernel-weighted mean of the fluid neighbours' pressures carried hydrostatically to the wall
+/// particle, p_w = sum_f (p_f + rho_f g.(x_w - x_f)) W_wf / sum_f W_wf (Adami, Hu & Adams 2012,
+/// without the wall's acceleration); 0 for a wall particle with no fluid within 2h. The piston
+/// pressure of the pipe reads it; no-slip walls leave it out of the pressure gradient.
+template <int D>
+void WcsphSolver<D>::update_wall_pressure() {
+  const std::size_t n = particles_.size();
+  const auto& x = particles_.position;
+  std::vector<double> sum(n, 0.0), weight(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {  // serial: a scatter from the fluid's neighbour lists
+    if (!is_fluid(particles_.type[i])) continue;
+    for (auto j : search_.neighbors(i)) {
+      if (!is_repulsive_wall(particles_.type[j])) continue;
+      const double w = kernel_.value((x[i] - x[j]).norm());
+      sum[j] += w * (particles_.pressure[i] + density_[i] * gravity_.dot(x[j] - x[i]));
+      weight[j] += w;
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    if (is_repulsive_wall(particles_.type[j]))
+      particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
 }
 
 template <int D>
@@ -182,13 +212,17 @@ void WcsphSolver<D>::step(double until) {
   const int every = config_.sph.shepard_interval;
   if (every > 0 && step_ > 0 && step_ % every == 0) shepard_filter();
   update_pressure();
+  if (slip_.active()) update_wall_pressure();  // the slipping walls' pressure term reads it
   rates();
+  slip_.update(particles_, search_, kernel_, wall_, config_.run.spacing, density_,
+               velocity_gradient_);
   accelerations();
   measure_wall_reactions();
   const auto clipped = clip_to_event(adaptive_step(), until - time_);
   if (!(clipped.dt > 0.0)) fail("the time step fell to zero", 0);
   advance(clipped.dt);
   update_pressure();
+  update_wall_pressure();
   check_state();
   dt_ = clipped.dt;
   time_ = clipped.lands ? until : time_ + clipped.dt;

@@ -6,10 +6,12 @@
 //   4. velocity gradient, shear rate (3.16) and effective viscosity from the rheology law;
 //      density rate by the continuity equation (3.4) over the fluid neighbours;
 //   5. acceleration: gravity, symmetric pressure gradient (3.12) among fluid particles, viscous
-//      term (3.6) with fluid and wall particles, Monaghan's wall repulsion;
+//      term (3.6) with fluid and no-slip wall particles, Monaghan's wall repulsion; a slipping
+//      wall's traction from the slip law (slip_wall.hpp, semi-implicit in stage 7);
 //   6. the step: (3.26)-(3.28) with the viscous limit and `run.time_step` as upper bound,
 //      clipped to land on the driver's next event;
-//   7. symplectic Euler: u += dt a, x += dt u, rho += dt drho/dt; walls follow their motion.
+//   7. symplectic Euler: u += dt a, the slip walls' drag on u, x += dt u, rho += dt drho/dt;
+//      walls follow their motion; wall particles take a pressure for the outputs.
 // Walls are one layer of repulsive particles (the builders' first layer; the method builds
 // no dummy layers). docs/wcsph.md has the choices and the results.
 
@@ -20,8 +22,10 @@
 #include "core/neighbor_search.hpp"
 #include "core/run_params.hpp"
 #include "models/material.hpp"
+#include "models/walls/wall_slip.hpp"
 #include "solvers/sph/cubic_spline.hpp"
 #include "solvers/sph/repulsive_wall.hpp"
+#include "solvers/sph/slip_wall.hpp"
 #include "solvers/sph/sph_params.hpp"
 #include "solvers/sph/tait_eos.hpp"
 #include "solvers/stepper.hpp"
@@ -33,6 +37,7 @@ struct WcsphConfig {
   SphParams sph;
   std::vector<Material> materials;
   double sound_speed = 0.0;  ///< c0 (m/s), resolved (sph.sound_speed or thesis (3.31))
+  WallSlip wall_slip;        ///< the fixed walls' slip law (`wall.*`)
 };
 
 template <int D>
@@ -55,6 +60,7 @@ class WcsphSolver final : public Stepper<D> {
 
   const std::vector<double>& density() const { return density_; }
   const std::vector<double>& viscosity() const { return viscosity_; }
+  const SphSlipWall<D>& slip_wall() const { return slip_; }
   double smoothing_length() const { return kernel_.h; }
   double sound_speed() const { return config_.sound_speed; }
 
@@ -62,6 +68,7 @@ class WcsphSolver final : public Stepper<D> {
   void find_neighbors();
   void shepard_filter();         // stage 2
   void update_pressure();        // stage 3 (and after stage 7, for the outputs)
+  void update_wall_pressure();   // after stage 7, for the outputs only
   void rates();                  // stage 4
   void accelerations();          // stage 5
   double adaptive_step() const;  // stage 6, before clipping
@@ -76,6 +83,7 @@ class WcsphSolver final : public Stepper<D> {
   std::vector<WallMotion<D>> motions_;
   CubicSpline<D> kernel_;
   RepulsiveWall wall_;
+  SphSlipWall<D> slip_;
   NeighborSearch<D> search_;
   Vec<D> gravity_;
   std::vector<TaitEos> eos_;     // per material
@@ -85,6 +93,7 @@ class WcsphSolver final : public Stepper<D> {
   std::vector<double> density_rate_;
   std::vector<double> viscosity_;
   std::vector<double> shear_rate_;
+  std::vector<Eigen::Matrix<double, D, D>> velocity_gradient_;
   std::vector<Vec<D>> acceleration_;
   std::vector<double> courant_term_;  // max_j |h u_ij.r_ij / r_ij^2| of (3.28)
   std::vector<std::uint8_t> needs_neighbors_;

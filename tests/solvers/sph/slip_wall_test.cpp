@@ -1,0 +1,157 @@
+// The slipping wall under WCSPH (solvers/sph/slip_wall.hpp) on a lattice: fluid rows over one
+// layer of fixed wall particles, as WCSPH builds its walls. The shares are the viscous term's
+// missing flux normalised per wall particle: they must sum to one wall area per wall column,
+// the drag must be the slip law over the particle's mass, the semi-implicit update must give
+// (u + dt r c)/(1 + dt r) along the wall and leave the normal velocity alone, and a moving wall
+// must not slip.
+
+#include "solvers/sph/slip_wall.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace freshflow {
+namespace {
+
+constexpr double kSpacing = 0.01;
+
+/// `columns`^(D-1) columns, `rows` fluid rows above `layers` wall layers (all type Wall).
+template <int D>
+struct HalfSpace {
+  Particles<D> particles;
+  NeighborSearch<D> search;
+  CubicSpline<D> kernel{1.2 * kSpacing};
+  std::vector<double> density;
+  std::vector<Eigen::Matrix<double, D, D>> gradient;
+
+  HalfSpace(int columns, int rows, int wall_motion, int layers = 1) {
+    const int half = columns / 2;
+    IVec<D> k = IVec<D>::Constant(-half);
+    k[D - 1] = -layers;
+    while (true) {
+      ParticleSeed<D> seed;
+      seed.position = (k.template cast<double>().array() + 0.5).matrix() * kSpacing;
+      if (k[D - 1] < 0) {
+        seed.wall_layer = -k[D - 1] - 1;
+        seed.type = ParticleType::Wall;
+        seed.wall_motion = wall_motion;
+      }
+      particles.add(seed);
+      int a = 0;
+      while (a < D && ++k[a] > (a == D - 1 ? rows - 1 : half))
+        k[a] = a == D - 1 ? -layers : -half, ++a;
+      if (a == D) break;
+    }
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (particles.type[i] == ParticleType::Fluid) particles.velocity[i][0] = 0.2;
+    density.assign(particles.size(), 2000.0);
+    gradient.assign(particles.size(), Eigen::Matrix<double, D, D>::Zero());
+    Box<D> box{Vec<D>::Constant(-(half + 2) * kSpacing), Vec<D>::Constant((half + 2) * kSpacing)};
+    box.lo[D - 1] = -(layers + 2) * kSpacing, box.hi[D - 1] = (rows + 2) * kSpacing;
+    search = NeighborSearch<D>(box, kernel.support());
+    search.build(particles.position, std::vector<std::uint8_t>(particles.size(), 1));
+  }
+
+  bool central(std::size_t i) const {
+    bool c = particles.type[i] == ParticleType::Fluid;
+    for (int a = 0; a + 1 < D; ++a)
+      c = c && std::abs(particles.position[i][a] - 0.5 * kSpacing) < 1e-9;
+    return c;
+  }
+};
+
+WallSlip tribological() {
+  WallSlip s;
+  s.law = WallSlip::Law::Tribological;
+  s.viscous_constant = 893.0;
+  s.yield_stress = 251.0;
+  return s;
+}
+
+template <class T>
+class SphSlipWallTest : public ::testing::Test {};
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(SphSlipWallTest, Dimensions);
+
+TYPED_TEST(SphSlipWallTest, SharesSumToOneWallAreaPerColumn) {
+  constexpr int D = TypeParam::value;
+  HalfSpace<D> h(15, 5, -1);
+  SphSlipWall<D> wall(tribological(), 0.85);  // a wall particle standing for 0.85 l0^(d-1)
+  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  double sum = 0.0, first = 0.0;
+  for (std::size_t i = 0; i < h.particles.size(); ++i) {
+    if (!h.central(i)) continue;
+    sum += wall.share()[i];
+    if (h.particles.position[i][D - 1] < kSpacing) first = wall.share()[i];
+  }
+  EXPECT_NEAR(sum, 0.85, 1e-9);
+  EXPECT_GT(first, 0.5 * 0.85);  // most of it on the first row; the kernel reaches 2.4 l0
+}
+
+TYPED_TEST(SphSlipWallTest, RawSharesOfADeepWallAreTheWholeShearFlux) {
+  // The derivation's check: with every wall layer the kernel reaches (3 at 2h = 2.4 l0) the raw
+  // parts g_ij of one wall column add up to one (the wall area l0^(d-1) in units of l0^(d-1)),
+  // within the SPH viscous term's own lattice error (its Laplacian is within 3 % on a lattice,
+  // docs/wcsph.md).
+  constexpr int D = TypeParam::value;
+  HalfSpace<D> h(15, 4, -1, 3);
+  const double eta2 = 0.01 * h.kernel.h * h.kernel.h;
+  double total = 0.0;  // over the wall column below the centre, x = l0/2
+  for (std::size_t j = 0; j < h.particles.size(); ++j) {
+    if (h.particles.type[j] != ParticleType::Wall) continue;
+    bool below = true;
+    for (int a = 0; a + 1 < D; ++a)
+      below = below && std::abs(h.particles.position[j][a] - 0.5 * kSpacing) < 1e-9;
+    if (!below) continue;
+    for (std::size_t i = 0; i < h.particles.size(); ++i) {
+      if (h.particles.type[i] != ParticleType::Fluid) continue;
+      const Vec<D> r = h.particles.position[i] - h.particles.position[j];
+      total += kSpacing * 2.0 * std::pow(kSpacing, D) * -r.dot(h.kernel.gradient(r)) /
+               (r.squaredNorm() + eta2) * r[D - 1];
+    }
+  }
+  EXPECT_NEAR(total, 1.0, 0.03);
+}
+
+TYPED_TEST(SphSlipWallTest, SemiImplicitDragIsTheSlipLawAlongTheWallOnly) {
+  constexpr int D = TypeParam::value;
+  HalfSpace<D> h(15, 5, -1);
+  for (std::size_t i = 0; i < h.particles.size(); ++i)
+    if (h.particles.type[i] == ParticleType::Fluid) h.particles.velocity[i][D - 1] = 0.05;
+  SphSlipWall<D> wall(tribological(), 1.0);
+  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  const double dt = 1e-3;
+  auto u = h.particles.velocity;
+  wall.apply(dt, h.particles, u);
+  int checked = 0;
+  for (std::size_t i = 0; i < h.particles.size(); ++i) {
+    EXPECT_EQ(wall.slipping()[i], h.particles.type[i] == ParticleType::Wall);
+    if (!h.central(i) || wall.share()[i] <= 0.0) continue;
+    // tau = k V + tau_0 at V = 0.2 m/s (the sliding speed, the normal 0.05 m/s left out) on
+    // the share f_i of the area l0^(d-1), per mass rho l0^d; implicit on u_t.
+    const double rate = wall.share()[i] * (893.0 + 251.0 / 0.2) / (2000.0 * kSpacing);
+    EXPECT_NEAR(wall.drag_rate()[i], rate, 1e-12 * rate);
+    EXPECT_NEAR(u[i][0], 0.2 / (1.0 + dt * rate), 1e-12);
+    EXPECT_NEAR(u[i][D - 1], 0.05, 1e-12);
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
+TYPED_TEST(SphSlipWallTest, MovingWallsDoNotSlip) {
+  constexpr int D = TypeParam::value;
+  HalfSpace<D> h(7, 4, 0);
+  SphSlipWall<D> wall(tribological(), 1.0);
+  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  auto u = h.particles.velocity;
+  wall.apply(1e-3, h.particles, u);
+  for (std::size_t i = 0; i < h.particles.size(); ++i) {
+    EXPECT_EQ(wall.slipping()[i], 0);
+    EXPECT_EQ(wall.drag_rate()[i], 0.0);
+    EXPECT_EQ(u[i], h.particles.velocity[i]);
+  }
+}
+
+}  // namespace
+}  // namespace freshflow
