@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/parallel.hpp"
 #include "solvers/slip_wall_area.hpp"
@@ -13,6 +14,27 @@ void SphSlipWall<D>::mark(const Particles<D>& p) {
   slipping_.assign(p.size(), 0);
   if (!active()) return;
   for_each_index(p.size(), [&](std::size_t j) { slipping_[j] = is_slipping_wall(p, j); });
+}
+
+template <int D>
+void SphSlipWall<D>::set_wall_normals(const Particles<D>& p, const Box<D>& domain,
+                                      const CubicSpline<D>& kernel) {
+  wall_normal_.assign(p.size(), Vec<D>::Zero());
+  if (!active()) return;
+  if (slipping_.size() != p.size()) mark(p);
+  NeighborSearch<D> walls(domain, kernel.support());
+  walls.build(p.position, slipping_);
+  for_each_index(p.size(), [&](std::size_t j) {
+    if (!slipping_[j]) return;
+    Mat spread = Mat::Zero();
+    for (auto k : walls.neighbors(j)) {
+      if (!slipping_[k]) continue;
+      const Vec<D> r = p.position[k] - p.position[j];
+      spread += kernel.value(r.norm()) * r * r.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat> eigen(spread);
+    wall_normal_[j] = eigen.eigenvectors().col(0);  // the smallest eigenvalue's
+  });
 }
 
 template <int D>
@@ -36,7 +58,19 @@ void SphSlipWall<D>::update(const Particles<D>& p, const NeighborSearch<D>& neig
     return spacing * 2.0 * volume * -r.dot(kernel.gradient(r)) / (r.squaredNorm() + eta2) *
            r.dot(normal);
   };
-  normal_ = slip_wall_normals(p, neighbors, slipping_, [&](double r) { return kernel.value(r); });
+  if (wall_normal_.size() != n) throw std::logic_error("SphSlipWall: set_wall_normals first");
+  normal_.assign(n, Vec<D>::Zero());
+  for_each_index(n, [&](std::size_t i) {
+    if (p.type[i] != ParticleType::Fluid) return;
+    Vec<D> sum = Vec<D>::Zero();
+    for (auto j : neighbors.neighbors(i)) {
+      if (!slipping_[j]) continue;
+      const Vec<D> r = p.position[i] - p.position[j];
+      const double w = kernel.value(r.norm());
+      sum += r.dot(wall_normal_[j]) >= 0.0 ? w * wall_normal_[j] : -w * wall_normal_[j];
+    }
+    if (sum.norm() > 0.0) normal_[i] = sum.normalized();
+  });
   share_ = slip_wall_shares(p, neighbors, slipping_, normal_, area_per_particle_, part);
   for_each_index(n, [&](std::size_t i) {
     if (normal_[i].isZero()) return;

@@ -15,8 +15,13 @@
 //   a_i = -(f_i / (rho_i l0)) k_eff(V_i) V_i t_i,      f_i = sum_j g_ij A / T_j,
 // V_i the velocity along the wall extrapolated to the wall surface, u_t - d_i (G n)_t, with G
 // the velocity gradient of stage 4 (slipping walls left out of it: their velocity is not the
-// fluid's at the wall). n_i is the unit vector of sum_j W_ij (x_i - x_j) over the wall's
-// particles.
+// fluid's at the wall). n_i is the unit vector of sum_j W_ij s_ij n_j over the wall's
+// particles, n_j the wall particle's own normal: the direction in which its wall neighbours
+// within 2h spread least (the smallest eigenvector of sum_k W_jk r_jk r_jk^T), computed once
+// from the geometry (set_wall_normals; fixed walls do not move), turned toward particle i by
+// s_ij = sign((x_i - x_j).n_j). From the fluid's positions, sum_j W_ij (x_i - x_j) would tilt
+// with the particle's place along the row (by 1.4 % of the repulsion at 0.2 l0 off a wall
+// particle), and the repulsion with it.
 //
 // Repulsion. Monaghan's force summed over a row of wall particles is corrugated: a fluid
 // particle sliding along the wall at V rises and falls over each wall particle, and the row's
@@ -30,6 +35,17 @@
 // t_j the tangential distance to first-layer wall particle j (Monaghan & Kos 1999 weight the
 // force along the wall the same way; their P sums to one on a straight row). On a flat wall
 // y_i is the distance from the row whatever the tangential position.
+//
+// Pressure along the wall. The symmetric pressure gradient (3.12) runs over fluid particles
+// only, so a particle next to the wall misses the wall side of its kernel: along the wall it
+// feels a fraction of the pressure gradient, and the fluid near the wall carries less axial
+// force than its width. In the pipe the fill's pressure slope then came out steeper than the
+// force balance (tau_w +13 % at 10 mm). The slipping wall's particles therefore enter the
+// pressure term with the pressure extrapolated from the fluid (wcsph_solver.cpp,
+// update_wall_pressure) and rho0, and only the part of their term along the wall is kept,
+// (I - n n^T) m_j (P_i/rho_i^2 + P_w/rho0^2) grad W_ij: its normal part is corrugated like
+// the repulsion (with it the fill's acoustic mode grew again, +-1.3 kPa at the piston), and
+// the smooth repulsion holds the fluid off the wall.
 //
 // Time integration, semi-implicit: the drag r_i = f_i k_eff / (rho_i l0) (1/s) acts on the
 // particle's own new tangential velocity, with k_eff lagged from u^n,
@@ -69,6 +85,11 @@ class SphSlipWall {
   const std::vector<std::uint8_t>& slipping() const { return slipping_; }
   void mark(const Particles<D>& particles);
 
+  /// The wall particles' normals n_j (up to their sign) from the wall around them, once;
+  /// `domain` holds every particle.
+  void set_wall_normals(const Particles<D>& particles, const Box<D>& domain,
+                        const CubicSpline<D>& kernel);
+
   /// Shares, normals, drag rates, extrapolations and repulsion of this step from x^n, u^n and
   /// the velocity gradient G of u^n (per particle).
   void update(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
@@ -93,7 +114,7 @@ class SphSlipWall {
   double spacing_ = 0.0;
   std::vector<std::uint8_t> slipping_;
   std::vector<double> share_, rate_, depth_;
-  std::vector<Vec<D>> normal_, correction_, repulsion_;
+  std::vector<Vec<D>> wall_normal_, normal_, correction_, repulsion_;
 };
 
 }  // namespace freshflow

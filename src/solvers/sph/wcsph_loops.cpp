@@ -114,9 +114,11 @@ void WcsphSolver<D>::accelerations() {
           a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
                                     r_ij, u_ij, grad, h);
           a += wall_.acceleration<D>(r_ij);
-        } else {  // a slipping wall: its pressure, extrapolated from the fluid; its smooth
-                  // repulsion below and its traction in advance() (slip_wall.hpp)
-          a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], rho0_[j], grad);
+        } else {  // a slipping wall: the part along the wall of its pressure term, its
+                  // smooth repulsion below, its traction in advance() (slip_wall.hpp)
+          const Vec<D> f = sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], rho0_[j], grad);
+          const Vec<D>& n = slip_.normal()[i];
+          a += f - f.dot(n) * n;
         }
       }
       const double r2 = r_ij.squaredNorm() + 0.01 * h * h;

@@ -6,7 +6,11 @@
 
 namespace freshflow {
 
-inline bool is_fluid(ParticleType t) { return t == ParticleType::Fluid; }
-inline bool is_repulsive_wall(ParticleType t) { return t == ParticleType::Wall; }
+inline bool is_fluid(ParticleType t) {
+  return t == ParticleType::Fluid;
+}
+inline bool is_repulsive_wall(ParticleType t) {
+  return t == ParticleType::Wall;
+}
 
 }  // namespace freshflow

@@ -42,6 +42,7 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
       density_[i] = eos_[particles_.material[i]].density(p);
     }
   update_pressure();
+  slip_.set_wall_normals(particles_, geometry.domain, kernel_);
   density_rate_.assign(n, 0.0);
   viscosity_.assign(n, 0.0);
   shear_rate_.assign(n, 0.0);

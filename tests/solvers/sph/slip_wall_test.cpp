@@ -15,6 +15,8 @@ namespace freshflow {
 namespace {
 
 constexpr double kSpacing = 0.01;
+const RepulsiveWall kRepulsion{15.0,
+                               1.2 * kSpacing};  // D (m2/s2), r0 = 1.2 l0: the first row pushed
 
 /// `columns`^(D-1) columns, `rows` fluid rows above `layers` wall layers (all type Wall).
 template <int D>
@@ -24,8 +26,9 @@ struct HalfSpace {
   CubicSpline<D> kernel{1.2 * kSpacing};
   std::vector<double> density;
   std::vector<Eigen::Matrix<double, D, D>> gradient;
+  Box<D> box;
 
-  HalfSpace(int columns, int rows, int wall_motion, int layers = 1) {
+  HalfSpace(int columns, int rows, int wall_motion, int layers = 1, double shift = 0.0) {
     const int half = columns / 2;
     IVec<D> k = IVec<D>::Constant(-half);
     k[D - 1] = -layers;
@@ -37,6 +40,7 @@ struct HalfSpace {
         seed.type = ParticleType::Wall;
         seed.wall_motion = wall_motion;
       }
+      if (k[D - 1] >= 0) seed.position[0] += shift * kSpacing;  // the fluid slid along x
       particles.add(seed);
       int a = 0;
       while (a < D && ++k[a] > (a == D - 1 ? rows - 1 : half))
@@ -47,7 +51,7 @@ struct HalfSpace {
       if (particles.type[i] == ParticleType::Fluid) particles.velocity[i][0] = 0.2;
     density.assign(particles.size(), 2000.0);
     gradient.assign(particles.size(), Eigen::Matrix<double, D, D>::Zero());
-    Box<D> box{Vec<D>::Constant(-(half + 2) * kSpacing), Vec<D>::Constant((half + 2) * kSpacing)};
+    box = {Vec<D>::Constant(-(half + 2) * kSpacing), Vec<D>::Constant((half + 2) * kSpacing)};
     box.lo[D - 1] = -(layers + 2) * kSpacing, box.hi[D - 1] = (rows + 2) * kSpacing;
     search = NeighborSearch<D>(box, kernel.support());
     search.build(particles.position, std::vector<std::uint8_t>(particles.size(), 1));
@@ -78,7 +82,8 @@ TYPED_TEST(SphSlipWallTest, SharesSumToOneWallAreaPerColumn) {
   constexpr int D = TypeParam::value;
   HalfSpace<D> h(15, 5, -1);
   SphSlipWall<D> wall(tribological(), 0.85);  // a wall particle standing for 0.85 l0^(d-1)
-  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  wall.set_wall_normals(h.particles, h.box, h.kernel);
+  wall.update(h.particles, h.search, h.kernel, kRepulsion, kSpacing, h.density, h.gradient);
   double sum = 0.0, first = 0.0;
   for (std::size_t i = 0; i < h.particles.size(); ++i) {
     if (!h.central(i)) continue;
@@ -120,7 +125,8 @@ TYPED_TEST(SphSlipWallTest, SemiImplicitDragIsTheSlipLawAlongTheWallOnly) {
   for (std::size_t i = 0; i < h.particles.size(); ++i)
     if (h.particles.type[i] == ParticleType::Fluid) h.particles.velocity[i][D - 1] = 0.05;
   SphSlipWall<D> wall(tribological(), 1.0);
-  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  wall.set_wall_normals(h.particles, h.box, h.kernel);
+  wall.update(h.particles, h.search, h.kernel, kRepulsion, kSpacing, h.density, h.gradient);
   const double dt = 1e-3;
   auto u = h.particles.velocity;
   wall.apply(dt, h.particles, u);
@@ -139,11 +145,35 @@ TYPED_TEST(SphSlipWallTest, SemiImplicitDragIsTheSlipLawAlongTheWallOnly) {
   EXPECT_GE(checked, 2);
 }
 
+TYPED_TEST(SphSlipWallTest, RepulsionIsTheSameWhereverAlongTheWall) {
+  // Monaghan's force summed over the wall row depends on where the fluid particle sits along
+  // it (the corrugation that drove the pipe's acoustic mode, slip_wall.hpp); the slipping
+  // wall's repulsion is that of one particle at the row's distance: 0.2 l0 inside r0 here.
+  constexpr int D = TypeParam::value;
+  const Vec<D> expected = kRepulsion.acceleration<D>(kSpacing * Vec<D>::Unit(D - 1));
+  ASSERT_GT(expected[D - 1], 0.0);
+  for (double shift : {0.0, 0.2, 0.5, 0.8}) {
+    HalfSpace<D> h(15, 3, -1, 1, shift);
+    SphSlipWall<D> wall(tribological(), 1.0);
+    wall.set_wall_normals(h.particles, h.box, h.kernel);
+    wall.update(h.particles, h.search, h.kernel, kRepulsion, kSpacing, h.density, h.gradient);
+    for (std::size_t i = 0; i < h.particles.size(); ++i) {
+      const auto& x = h.particles.position[i];
+      bool inner = h.particles.type[i] == ParticleType::Fluid && x[D - 1] < kSpacing;
+      for (int a = 0; a + 1 < D; ++a) inner = inner && std::abs(x[a]) < 1.5 * kSpacing;
+      if (!inner) continue;
+      EXPECT_NEAR((wall.repulsion()[i] - expected).norm(), 0.0, 1e-9 * expected.norm())
+          << "shift " << shift;
+    }
+  }
+}
+
 TYPED_TEST(SphSlipWallTest, MovingWallsDoNotSlip) {
   constexpr int D = TypeParam::value;
   HalfSpace<D> h(7, 4, 0);
   SphSlipWall<D> wall(tribological(), 1.0);
-  wall.update(h.particles, h.search, h.kernel, kSpacing, h.density, h.gradient);
+  wall.set_wall_normals(h.particles, h.box, h.kernel);
+  wall.update(h.particles, h.search, h.kernel, kRepulsion, kSpacing, h.density, h.gradient);
   auto u = h.particles.velocity;
   wall.apply(1e-3, h.particles, u);
   for (std::size_t i = 0; i < h.particles.size(); ++i) {
