@@ -184,7 +184,9 @@ class PipeProbe final : public Probe<D> {
     in.get(times_), in.get(piston_series_);
     in.get(window_profile_.r_sum), in.get(window_profile_.u_sum);
     in.get(window_profile_.count);
-    height_profiles_.assign(params_.probe_heights.size(), RadialProfile{});
+    // accumulate() makes the window's profiles all at once: before the window none was saved.
+    height_profiles_.assign(window_profile_.count.empty() ? 0 : params_.probe_heights.size(),
+                            RadialProfile{});
     for (auto& h : height_profiles_) in.get(h.r_sum), in.get(h.u_sum), in.get(h.count);
     in.get(axial_z_), in.get(axial_p_), in.get(axial_count_);
   }
