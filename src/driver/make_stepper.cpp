@@ -43,10 +43,13 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
                                          CaseParticles<D> particles,
                                          std::vector<std::unique_ptr<Probe<D>>>& probes) {
   if (config.run.method != "wcsph")
-    return std::make_unique<ImpsStepper<D>>(
-        ImpsConfig{run, config.mps, {config.material}, config.viscosity_solver,
-                   config.pressure_solver, config.wall},
-        std::move(particles));
+    return std::make_unique<ImpsStepper<D>>(ImpsConfig{run,
+                                                       config.mps,
+                                                       {config.material},
+                                                       config.viscosity_solver,
+                                                       config.pressure_solver,
+                                                       config.wall},
+                                            std::move(particles));
   const double c0 = wcsph_sound_speed(config, run.gravity);
   ApplicabilityInput in;
   in.density = config.material.density;
@@ -57,8 +60,8 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
     in.yield_stress = b->p.yield_stress;
   in.sound_speed = c0;
   probes.push_back(make_applicability_probe<D>(assess_applicability(in)));
-  return std::make_unique<WcsphSolver<D>>(WcsphConfig{run, config.sph, {config.material}, c0, config.wall},
-                                          std::move(particles));
+  return std::make_unique<WcsphSolver<D>>(
+      WcsphConfig{run, config.sph, {config.material}, c0, config.wall}, std::move(particles));
 }
 
 template std::unique_ptr<Stepper<2>> make_stepper(const io::CaseConfig&, const RunParams&,
