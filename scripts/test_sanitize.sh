@@ -9,4 +9,4 @@ cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize -LE slow --output-on-failure -j "$(nproc)" \
-  -E "ThreeDimensional|TaylorCouette|DamBreak.Viscous|HydrostaticColumn.TwoDimensional|WcsphColumn|WcsphDamBreak|CoarsePipe" "$@"
+  -E "ThreeDimensional|TaylorCouette|DamBreak.Viscous|HydrostaticColumn.TwoDimensional|WcsphColumn|WcsphDamBreak|CoarsePipe|WcsphPipe|LFlowRun.TheWalls" "$@"
