@@ -14,7 +14,8 @@ namespace freshflow {
 
 int wall_layers_for_method(const io::CaseConfig& config) {
   if (config.run.method == "wcsph") return 1;
-  return wall_layers_for(std::max(config.mps.number_density_radius, config.mps.laplacian_radius));
+  return wall_layers_for(std::max({config.mps.number_density_radius, config.mps.laplacian_radius,
+                                   config.mps.pressure_laplacian_radius}));
 }
 
 double characteristic_length(const io::CaseConfig& config) {

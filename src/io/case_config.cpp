@@ -38,6 +38,8 @@ ImpsParams read_mps(CaseReader& r) {
                                    Limits::between(1.5, 5.0), "spacings");
   p.laplacian_radius =
       r.real("mps.laplacian_radius", p.laplacian_radius, Limits::between(1.5, 6.0), "spacings");
+  p.pressure_laplacian_radius = r.real("mps.pressure_laplacian_radius", p.laplacian_radius,
+                                       Limits::between(1.5, 6.0), "spacings");
   p.pressure_source = r.choice("mps.pressure_source", "density", {"density", "mixed"}) == "mixed"
                           ? ImpsParams::Source::Mixed
                           : ImpsParams::Source::Density;

@@ -211,6 +211,8 @@ TEST(BadCase, GoodCaseRunsAndWritesTheRunDirectory) {
   const auto resolved = toml::parse_file((scratch / "run/case.toml").string());
   EXPECT_EQ(resolved["run"]["surface_threshold"].value<double>(), 0.97);
   EXPECT_EQ(resolved["mps"]["laplacian_radius"].value<double>(), 4.1);
+  // The pressure equation's Laplacian follows the viscous one's radius unless given its own.
+  EXPECT_EQ(resolved["mps"]["pressure_laplacian_radius"].value<double>(), 4.1);
   EXPECT_EQ(resolved["run"]["spacing"].value<double>(), 0.01);  // exactly what the user wrote
 }
 

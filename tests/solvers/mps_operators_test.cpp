@@ -98,6 +98,23 @@ TYPED_TEST(MpsOperatorsTest, LaplacianOfSquaredRadiusIsTwiceTheDimension) {
   }
 }
 
+TYPED_TEST(MpsOperatorsTest, PressureLaplacianHasItsOwnRadiusAndCoefficient) {
+  // `mps.pressure_laplacian_radius`: the pressure equation's (3.11) with re_P, the viscous
+  // Laplacian keeping re_L; without its own radius it is the viscous one.
+  constexpr int D = TypeParam::value;
+  const MpsOperators<D> same(kSpacing, 2.1 * kSpacing, 4.1 * kSpacing);
+  EXPECT_EQ(same.pressure_laplacian_kernel().re, same.laplacian_kernel().re);
+  EXPECT_EQ(same.pressure_laplacian_coefficient(), same.laplacian_coefficient());
+  const MpsOperators<D> split(kSpacing, 2.1 * kSpacing, 4.1 * kSpacing, 2.5 * kSpacing);
+  const MpsOperators<D> narrow(kSpacing, 2.1 * kSpacing, 2.5 * kSpacing);
+  EXPECT_EQ(split.laplacian_coefficient(), same.laplacian_coefficient());
+  EXPECT_DOUBLE_EQ(split.pressure_laplacian_coefficient(), narrow.laplacian_coefficient());
+  EXPECT_DOUBLE_EQ(split.max_radius(), 4.1 * kSpacing);
+  EXPECT_DOUBLE_EQ(
+      MpsOperators<D>(kSpacing, 2.1 * kSpacing, 3.1 * kSpacing, 4.5 * kSpacing).max_radius(),
+      4.5 * kSpacing);
+}
+
 TYPED_TEST(MpsOperatorsTest, LaplacianIsExactForCubicsAndHarmonicQuadratics) {
   constexpr int D = TypeParam::value;
   MpsOperators<D> ops(kSpacing, 2.1 * kSpacing, 4.1 * kSpacing);

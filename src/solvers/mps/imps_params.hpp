@@ -6,8 +6,11 @@ namespace freshflow {
 struct ImpsParams {
   /// re for number density and gradient, in spacings (thesis 3.4: 2.1).
   double number_density_radius = 2.1;
-  /// re for the Laplacian, in spacings (thesis 3.4: 4.1).
+  /// re for the viscous Laplacian (3.7)/(3.8), in spacings (thesis 3.4: 4.1).
   double laplacian_radius = 4.1;
+  /// re for the pressure Poisson equation's Laplacian (3.11), in spacings
+  /// (`mps.pressure_laplacian_radius`; docs/imps.md, "3D top edges").
+  double pressure_laplacian_radius = 4.1;
   /// A particle is on the free surface when n* < threshold * n0 (`run.surface_threshold`).
   double surface_threshold = 0.97;
   /// The right side of the pressure equation: the number-density error of the temporary

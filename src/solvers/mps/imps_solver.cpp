@@ -19,7 +19,8 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
       particles_(std::move(geometry.particles)),
       motions_(std::move(geometry.motions)),
       ops_(config_.run.spacing, config_.mps.number_density_radius * config_.run.spacing,
-           config_.mps.laplacian_radius * config_.run.spacing),
+           config_.mps.laplacian_radius * config_.run.spacing,
+           config_.mps.pressure_laplacian_radius * config_.run.spacing),
       search_(geometry.domain, ops_.max_radius()),
       friction_(config_.wall_slip, geometry.wall_area_per_particle),
       gravity_(-config_.run.gravity * up<D>()) {

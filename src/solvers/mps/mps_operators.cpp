@@ -20,27 +20,43 @@ void for_each_lattice_offset(double spacing, double radius, F&& f) {
   }
 }
 
+/// C = 2d / sum_lattice r^2 w_L(r): the Laplacian coefficient that makes (3.11) exact for a
+/// quadratic field on the lattice (docs/operators.md).
+template <int D>
+double lattice_laplacian_coefficient(double spacing, const MpsKernel& kernel) {
+  double second_moment = 0.0;
+  for_each_lattice_offset<D>(spacing, kernel.re, [&](const Vec<D>& r) {
+    second_moment += r.squaredNorm() * kernel.laplacian_weight(r.norm());
+  });
+  return 2.0 * D / second_moment;
+}
+
 }  // namespace
 
 template <int D>
 MpsOperators<D>::MpsOperators(double spacing, double number_density_radius, double laplacian_radius)
-    : kernel_{number_density_radius}, laplacian_kernel_{laplacian_radius} {
+    : MpsOperators(spacing, number_density_radius, laplacian_radius, laplacian_radius) {}
+
+template <int D>
+MpsOperators<D>::MpsOperators(double spacing, double number_density_radius, double laplacian_radius,
+                              double pressure_laplacian_radius)
+    : kernel_{number_density_radius},
+      laplacian_kernel_{laplacian_radius},
+      pressure_laplacian_kernel_{pressure_laplacian_radius} {
   double dilation = 0.0;
   for_each_lattice_offset<D>(spacing, kernel_.re, [&](const Vec<D>& r) {
     n0_ += kernel_.weight(r.norm());
     dilation += kernel_.re / r.norm();
   });
   kappa_ = dilation / (D * n0_);
-  double second_moment = 0.0;
-  for_each_lattice_offset<D>(spacing, laplacian_kernel_.re, [&](const Vec<D>& r) {
-    second_moment += r.squaredNorm() * laplacian_kernel_.laplacian_weight(r.norm());
-  });
-  laplacian_coefficient_ = 2.0 * D / second_moment;
+  laplacian_coefficient_ = lattice_laplacian_coefficient<D>(spacing, laplacian_kernel_);
+  pressure_laplacian_coefficient_ =
+      lattice_laplacian_coefficient<D>(spacing, pressure_laplacian_kernel_);
 }
 
 template <int D>
 double MpsOperators<D>::max_radius() const {
-  return std::max(kernel_.re, laplacian_kernel_.re);
+  return std::max({kernel_.re, laplacian_kernel_.re, pressure_laplacian_kernel_.re});
 }
 
 template <int D>

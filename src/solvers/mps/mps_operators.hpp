@@ -7,7 +7,9 @@
 //   gradient         <grad f>_i = d/n0 sum_j (f_j - f_i) r_ij/r^2 w  = grad f  (f linear)  (3.13)
 //   divergence       <div u>_i  = d/n0 sum_j (u_j - u_i).r_ij/r^2 w = div u   (u linear)
 //   Laplacian        <lap f>_i  = C sum_j (f_j - f_i) re_L/r^3       = lap f   (f up to cubic)
-// with C = 2d / sum_lattice r^2 re_L/r^3. The thesis prints C = (5-d)/n0 in (3.7)/(3.11), which
+// with C = 2d / sum_lattice r^2 re_L/r^3. The pressure Poisson equation has a Laplacian of its
+// own, of radius re_P with its own C_P (`mps.pressure_laplacian_radius`; docs/imps.md): the
+// viscous term keeps re_L. The thesis prints C = (5-d)/n0 in (3.7)/(3.11), which
 // fails this check; docs/operators.md derives C.
 //
 // The number density responds to a volume change more strongly than the volume does: under a
@@ -27,13 +29,19 @@ namespace freshflow {
 template <int D>
 class MpsOperators {
  public:
-  /// Radii in metres; the lattice sums use the given spacing.
+  /// Radii in metres; the lattice sums use the given spacing. The pressure Laplacian takes the
+  /// viscous one's radius unless given its own.
   MpsOperators(double spacing, double number_density_radius, double laplacian_radius);
+  MpsOperators(double spacing, double number_density_radius, double laplacian_radius,
+               double pressure_laplacian_radius);
 
   const MpsKernel& kernel() const { return kernel_; }
   const MpsKernel& laplacian_kernel() const { return laplacian_kernel_; }
   double n0() const { return n0_; }
   double laplacian_coefficient() const { return laplacian_coefficient_; }
+  /// The pressure Poisson equation's Laplacian (3.11): kernel of radius re_P and its C_P.
+  const MpsKernel& pressure_laplacian_kernel() const { return pressure_laplacian_kernel_; }
+  double pressure_laplacian_coefficient() const { return pressure_laplacian_coefficient_; }
   double gradient_coefficient() const { return D / n0_; }
   double dilation_sensitivity() const { return kappa_; }
   double max_radius() const;
@@ -51,9 +59,11 @@ class MpsOperators {
  private:
   MpsKernel kernel_;
   MpsKernel laplacian_kernel_;
+  MpsKernel pressure_laplacian_kernel_;
   double n0_ = 0.0;
   double kappa_ = 0.0;
   double laplacian_coefficient_ = 0.0;
+  double pressure_laplacian_coefficient_ = 0.0;
 };
 
 }  // namespace freshflow

@@ -39,7 +39,7 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
   std::vector<int> row_size(rows, 0);
   rhs_.resize(static_cast<Eigen::Index>(rows));
 
-  const double c = ops.laplacian_coefficient();
+  const double c = ops.pressure_laplacian_coefficient();
   const double dt = problem.time_step;
   const auto& x = problem.position;
   for_each_index(rows, [&](std::size_t k) {
@@ -51,7 +51,7 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
     for (auto j : problem.neighbors.neighbors(i)) {
       const auto s = static_cast<std::size_t>(particles.pressure_source[j]);
       if (s == i) continue;
-      const double w = ops.laplacian_kernel().laplacian_weight((x[j] - x[i]).norm());
+      const double w = ops.pressure_laplacian_kernel().laplacian_weight((x[j] - x[i]).norm());
       if (w == 0.0) continue;
       const double a = c * w * 2.0 / (problem.density[i] + problem.density[j]);
       diagonal += a;
