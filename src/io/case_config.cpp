@@ -344,6 +344,10 @@ CaseConfig read_case(CaseReader& reader) {
   if (c.geometry_kind == "taylor_couette") c.geometry = read_taylor_couette(reader, c);
   if (c.geometry_kind == "pipe") c.geometry = read_pipe(reader, c.run);
   if (c.geometry_kind == "lflow") c.geometry = read_lflow(reader, c.run);
+  if (c.geometry_kind == "pipe" && c.wall.law == WallSlip::Law::Free)
+    throw InputError("wall.slip",
+                     "\"free\" (frictionless) has no pipe theory (nothing resists the plug): "
+                     "use a slip law or \"none\"");
   reader.finish();
   return c;
 }

@@ -163,6 +163,8 @@ INSTANTIATE_TEST_SUITE_P(
                 vgm_case("kappa = 1.9\ntheta_f = 0.132\nmu0 = 85.4\ngamma_dot_f = 0.0\n"
                          "phi = 0.096\nc_w1 = 198.0\n"),
                 "material.vgm.gamma_dot_f"},
+        BadCase{"pipe_frictionless", pipe_case(kPipe + "flow_rate = 1.5e-3\n", "slip = \"free\"\n"),
+                "wall.slip"},
         BadCase{"lflow_overfilled",
                 vgm_case("kappa = 1.9\ntheta_f = 0.132\n" + kVgmRest, "0.8"),
                 "lflow.fill_height"}),
