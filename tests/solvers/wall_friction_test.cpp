@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "cases/container.hpp"
+#include "support/slip_laws.hpp"
 
 namespace freshflow {
 namespace {
@@ -66,13 +67,7 @@ struct HalfSpace {
   }
 };
 
-WallSlip tribological() {
-  WallSlip s;
-  s.law = WallSlip::Law::Tribological;
-  s.viscous_constant = 893.0;
-  s.yield_stress = 251.0;
-  return s;
-}
+WallSlip tribological() { return testing::concrete_no1_slip_layer(); }
 
 template <class T>
 class WallFrictionTest : public ::testing::Test {};

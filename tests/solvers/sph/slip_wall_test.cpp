@@ -6,6 +6,7 @@
 // must not slip.
 
 #include "solvers/sph/slip_wall.hpp"
+#include "support/slip_laws.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,13 +66,7 @@ struct HalfSpace {
   }
 };
 
-WallSlip tribological() {
-  WallSlip s;
-  s.law = WallSlip::Law::Tribological;
-  s.viscous_constant = 893.0;
-  s.yield_stress = 251.0;
-  return s;
-}
+WallSlip tribological() { return testing::concrete_no1_slip_layer(); }
 
 template <class T>
 class SphSlipWallTest : public ::testing::Test {};
