@@ -15,6 +15,7 @@
 // `material.regularization` plays no part. With `pressure_dependence` off, sigma_n = 0: above
 // gamma_dot_f the law is then Bingham's tau = C_w1 + (mu0 / cos theta) gamma_dot, exactly.
 
+#include <algorithm>
 #include <cmath>
 
 namespace freshflow {
