@@ -22,14 +22,14 @@
 namespace freshflow {
 
 struct LFlowParams {
-  double fill_height = 0.25;               ///< m of mortar in the vertical room
-  double vertical_room_length = 0.12;      ///< m along the flow
-  double width = 0.1;                      ///< m across (3D)
-  double vertical_room_height = 0.75;      ///< m
-  double horizontal_room_length = 0.6;     ///< m from the gate face to the end wall
-  double horizontal_room_height = 0.08;    ///< m, floor to ceiling
-  double wall_height_above_fill = 0.1;     ///< m of vertical-room wall modelled above the fill
-  double stop_reference_time = 1e-3;       ///< dt_ref of the stop threshold, s (SPEC.md)
+  double fill_height = 0.25;             ///< m of mortar in the vertical room
+  double vertical_room_length = 0.12;    ///< m along the flow
+  double width = 0.1;                    ///< m across (3D)
+  double vertical_room_height = 0.75;    ///< m
+  double horizontal_room_length = 0.6;   ///< m from the gate face to the end wall
+  double horizontal_room_height = 0.08;  ///< m, floor to ceiling
+  double wall_height_above_fill = 0.1;   ///< m of vertical-room wall modelled above the fill
+  double stop_reference_time = 1e-3;     ///< dt_ref of the stop threshold, s (SPEC.md)
 
   /// x of the gate face, where the flow distance is measured from.
   double gate_x() const { return vertical_room_length; }

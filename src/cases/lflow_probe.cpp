@@ -79,8 +79,9 @@ class LFlowProbe final : public Probe<D> {
           "threshold {:.3g} m/s): final_flow_distance_m is where the front was, not a run-out",
           speed_, stop_threshold(spacing_)));
     if (reached_end_)
-      out.push_back("lflow: the mortar reached the end of the horizontal room: its run-out is "
-                    "longer than the room (as series 3 in the experiment)");
+      out.push_back(
+          "lflow: the mortar reached the end of the horizontal room: its run-out is "
+          "longer than the room (as series 3 in the experiment)");
     return out;
   }
 

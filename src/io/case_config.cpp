@@ -237,8 +237,8 @@ LFlowParams read_lflow(CaseReader& r, const RunParams& run) {
       read_span(r, "lflow.horizontal_room_length", l0, p.horizontal_room_length);
   p.horizontal_room_height =
       read_span(r, "lflow.horizontal_room_height", l0, p.horizontal_room_height);
-  p.wall_height_above_fill = r.real("lflow.wall_height_above_fill", p.wall_height_above_fill,
-                                    Limits::non_negative(), "m");
+  p.wall_height_above_fill =
+      r.real("lflow.wall_height_above_fill", p.wall_height_above_fill, Limits::non_negative(), "m");
   p.stop_reference_time =
       r.real("lflow.stop_reference_time", p.stop_reference_time, Limits::positive(), "s");
   if (p.fill_height > p.vertical_room_height)

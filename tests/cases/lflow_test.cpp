@@ -2,11 +2,12 @@
 // stop rule ends the run, and the walls' resistance orders the run-out (no-slip < Murata's slip
 // < frictionless) as the physics demands.
 
+#include "cases/lflow.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "cases/lflow.hpp"
 #include "support/cli.hpp"
 #include "support/timeseries.hpp"
 
@@ -43,7 +44,7 @@ TEST(LFlowBox, WallsFollowTheLAndTheFluidFillsTheVerticalRoom) {
     if (q.wall_layer[i] == 0) {
       bool touches = false;
       for (const Vec<2>& d : {Vec<2>(l0, 0), Vec<2>(-l0, 0), Vec<2>(0, l0), Vec<2>(0, -l0),
-                             Vec<2>(l0, l0), Vec<2>(-l0, l0), Vec<2>(l0, -l0), Vec<2>(-l0, -l0)})
+                              Vec<2>(l0, l0), Vec<2>(-l0, l0), Vec<2>(l0, -l0), Vec<2>(-l0, -l0)})
         touches = touches || inside_l(p, x + d);
       EXPECT_TRUE(touches) << "first layer not at the surface: " << x.transpose();
     }
@@ -97,7 +98,7 @@ TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistance) {
   // A run that stopped earlier ended there: its distance is then its last one.
   auto at = [](const LFlowResult& r) {
     return r.distance.back().first < 1.5 - 1e-6 ? r.distance.back().second
-                                                 : testing::at_time(r.distance, 1.5 - 1e-6);
+                                                : testing::at_time(r.distance, 1.5 - 1e-6);
   };
   EXPECT_LT(at(none) + 0.02, at(murata));
   EXPECT_LT(at(murata) + 0.02, at(free));

@@ -165,8 +165,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "material.vgm.gamma_dot_f"},
         BadCase{"pipe_frictionless", pipe_case(kPipe + "flow_rate = 1.5e-3\n", "slip = \"free\"\n"),
                 "wall.slip"},
-        BadCase{"lflow_overfilled",
-                vgm_case("kappa = 1.9\ntheta_f = 0.132\n" + kVgmRest, "0.8"),
+        BadCase{"lflow_overfilled", vgm_case("kappa = 1.9\ntheta_f = 0.132\n" + kVgmRest, "0.8"),
                 "lflow.fill_height"}),
     [](const auto& info) { return std::string(info.param.name); });
 

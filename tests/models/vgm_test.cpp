@@ -11,7 +11,9 @@ namespace freshflow {
 namespace {
 
 /// Table 3.3, series 2.
-Vgm::Params series2() { return {85.4, 0.192, 1.9, 0.132, 0.096, 198.0, true}; }
+Vgm::Params series2() {
+  return {85.4, 0.192, 1.9, 0.132, 0.096, 198.0, true};
+}
 
 TEST(Vgm, FailureStressGrowsWithTheNormalStressByTheFrictionOfTheContacts) {
   const Vgm law{series2()};
@@ -70,7 +72,7 @@ TEST(Vgm, ShearingClockRunsInFailureAndResetsBelowIt) {
   EXPECT_DOUBLE_EQ(particles.shearing_time[0], 0.004);
   EXPECT_DOUBLE_EQ(particles.shearing_time[1], 0.0);  // below gamma_dot_f: never started
   EXPECT_DOUBLE_EQ(particles.shearing_time[3], 0.0);  // walls keep no clock
-  rate[0] = 0.05;                                      // falls back below failure
+  rate[0] = 0.05;                                     // falls back below failure
   advance_shearing_time(particles, rate, materials, 0.002);
   EXPECT_DOUBLE_EQ(particles.shearing_time[0], 0.0);
   EXPECT_DOUBLE_EQ(particles.shearing_time[2], 0.006);

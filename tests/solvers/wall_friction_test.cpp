@@ -42,7 +42,7 @@ struct HalfSpace {
       while (a < D && ++k[a] > (a == D - 1 ? rows - 1 : half)) k[a] = a == D - 1 ? -5 : -half, ++a;
       if (a == D) break;
     }
-    link_dummy_walls(particles, kSpacing, 5);  // wall columns, as the geometry builders do
+    link_dummy_walls(particles, kSpacing, 5);       // wall columns, as the geometry builders do
     for (auto& u : particles.velocity) u[0] = 0.2;  // sliding along x
     density.assign(particles.size(), 2000.0);
     Box<D> box{Vec<D>::Constant(-(half + 2) * kSpacing), Vec<D>::Constant((half + 2) * kSpacing)};
@@ -67,7 +67,9 @@ struct HalfSpace {
   }
 };
 
-WallSlip tribological() { return testing::concrete_no1_slip_layer(); }
+WallSlip tribological() {
+  return testing::concrete_no1_slip_layer();
+}
 
 template <class T>
 class WallFrictionTest : public ::testing::Test {};

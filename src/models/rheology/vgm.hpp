@@ -23,12 +23,12 @@ namespace freshflow {
 struct Vgm {
   static constexpr const char* name = "vgm";
   struct Params {
-    double mu0 = 1.0;               ///< basic viscosity, Pa s
-    double gamma_dot_f = 0.2;       ///< shear rate at the shear-failure point, 1/s
-    double kappa = 0.0;             ///< shearing-time dependence (dimensionless, per (3.18))
-    double theta_f = 0.0;           ///< mean particle contact angle, rad
-    double phi = 0.0;               ///< mean inter-particle friction angle, rad
-    double c_w1 = 0.0;              ///< shear resistance from the water's surface tension, Pa
+    double mu0 = 1.0;                 ///< basic viscosity, Pa s
+    double gamma_dot_f = 0.2;         ///< shear rate at the shear-failure point, 1/s
+    double kappa = 0.0;               ///< shearing-time dependence (dimensionless, per (3.18))
+    double theta_f = 0.0;             ///< mean particle contact angle, rad
+    double phi = 0.0;                 ///< mean inter-particle friction angle, rad
+    double c_w1 = 0.0;                ///< shear resistance from the water's surface tension, Pa
     bool pressure_dependence = true;  ///< sigma_n = the local pressure (else 0)
   };
   Params p;

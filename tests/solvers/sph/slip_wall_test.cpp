@@ -6,11 +6,12 @@
 // must not slip.
 
 #include "solvers/sph/slip_wall.hpp"
-#include "support/slip_laws.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "support/slip_laws.hpp"
 
 namespace freshflow {
 namespace {
@@ -66,7 +67,9 @@ struct HalfSpace {
   }
 };
 
-WallSlip tribological() { return testing::concrete_no1_slip_layer(); }
+WallSlip tribological() {
+  return testing::concrete_no1_slip_layer();
+}
 
 template <class T>
 class SphSlipWallTest : public ::testing::Test {};
