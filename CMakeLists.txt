@@ -26,6 +26,15 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# hypre (algebraic multigrid, linalg/amg_solver.hpp): Debian's build is an MPI one.
+pkg_check_modules(MPI REQUIRED IMPORTED_TARGET mpi-c)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+add_library(hypre::hypre INTERFACE IMPORTED)
+target_include_directories(hypre::hypre INTERFACE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(hypre::hypre INTERFACE ${HYPRE_LIBRARY} PkgConfig::MPI)
+# Only MPI's C interface is used; its deprecated C++ bindings would need libmpi_cxx.
+target_compile_definitions(hypre::hypre INTERFACE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -35,7 +44,7 @@ file(GLOB_RECURSE FRESHFLOW_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/
 add_library(freshflow_lib STATIC ${FRESHFLOW_SOURCES})
 target_include_directories(freshflow_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(freshflow_lib PUBLIC Eigen3::Eigen PkgConfig::TOMLPP fmt::fmt
-                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX hypre::hypre)
 target_compile_definitions(freshflow_lib PUBLIC FRESHFLOW_VERSION="${PROJECT_VERSION}")
 
 # The program: the command line only.

@@ -82,8 +82,10 @@ linalg::SparseSolverParams read_solver(CaseReader& r, const std::string& section
   const auto method = r.choice(section + ".method", default_method, {"bicgstab", "cg"});
   p.method =
       method == "cg" ? linalg::KrylovMethod::ConjugateGradient : linalg::KrylovMethod::BiCgStab;
-  const auto pre = r.choice(section + ".preconditioner", "jacobi", {"jacobi", "ilut", "none"});
+  const auto pre =
+      r.choice(section + ".preconditioner", "jacobi", {"jacobi", "ilut", "amg", "none"});
   p.preconditioner = pre == "ilut"   ? linalg::Preconditioner::IncompleteLu
+                     : pre == "amg"  ? linalg::Preconditioner::Amg
                      : pre == "none" ? linalg::Preconditioner::None
                                      : linalg::Preconditioner::Jacobi;
   p.tolerance = r.real(section + ".tolerance", p.tolerance, Limits::above_up_to(0.0, 0.1), "");

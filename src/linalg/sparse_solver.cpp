@@ -2,6 +2,8 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include "linalg/amg_solver.hpp"
+
 namespace freshflow::linalg {
 namespace {
 
@@ -36,6 +38,8 @@ SolveReport with_preconditioner(const SparseMatrix& a, const Vector& b, Vector& 
       Krylov<SparseMatrix, Eigen::IdentityPreconditioner> solver;
       return run(solver, a, b, x, params);
     }
+    case Preconditioner::Amg:
+      return solve_with_amg(a, b, x, params);
   }
   return {};
 }
@@ -69,6 +73,8 @@ std::string to_string(Preconditioner p) {
       return "jacobi";
     case Preconditioner::IncompleteLu:
       return "ilut";
+    case Preconditioner::Amg:
+      return "amg";
     case Preconditioner::None:
       return "none";
   }

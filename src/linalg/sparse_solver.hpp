@@ -1,5 +1,6 @@
 #pragma once
-// The sparse linear solver wrapper: Eigen's Krylov solvers behind one call, configured by
+// The sparse linear solver wrapper: Eigen's Krylov solvers, or hypre's with algebraic
+// multigrid (amg_solver.hpp), behind one call, configured by
 // the case file (`solver.pressure.*`), with the outcome reported, never hidden.
 
 #include <Eigen/Sparse>
@@ -11,7 +12,8 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 using Vector = Eigen::VectorXd;
 
 enum class KrylovMethod { BiCgStab, ConjugateGradient };
-enum class Preconditioner { Jacobi, IncompleteLu, None };
+/// Amg: hypre's BoomerAMG with hypre's Krylov solvers (amg_solver.hpp).
+enum class Preconditioner { Jacobi, IncompleteLu, Amg, None };
 
 struct SparseSolverParams {
   KrylovMethod method = KrylovMethod::BiCgStab;

@@ -115,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"zero_iterations", "solver.viscosity.max_iterations=0",
                 "solver.viscosity.max_iterations"},
         BadCase{"unknown_rheology", "material.rheology=honey", "material.rheology"},
-        BadCase{"unknown_preconditioner", "solver.pressure.preconditioner=amg",
+        BadCase{"unknown_preconditioner", "solver.pressure.preconditioner=multigrid",
                 "solver.pressure.preconditioner"},
         BadCase{"unknown_section", "pipe.diameter=0.1", "pipe.diameter"},
         BadCase{"time_step_beyond_end", "run.time_step=1", "run.time_step"},

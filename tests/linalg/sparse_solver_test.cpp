@@ -1,8 +1,12 @@
-// The sparse solver wrapper on a 1D Poisson problem with a known solution, and its failure report.
+// The sparse solver wrapper on 1D and 2D Poisson problems with known solutions, its failure
+// report, and the multigrid path's resolution-independent iteration count.
 
 #include "linalg/sparse_solver.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
 
 namespace freshflow::linalg {
 namespace {
@@ -26,7 +30,8 @@ TEST(SparseSolver, EveryMethodAndPreconditionerSolvesThePoissonProblem) {
   const SparseMatrix a = poisson(n);
   const Vector b = Vector::Constant(n, 2.0 * h * h);
   for (auto method : {KrylovMethod::BiCgStab, KrylovMethod::ConjugateGradient})
-    for (auto pre : {Preconditioner::Jacobi, Preconditioner::IncompleteLu, Preconditioner::None}) {
+    for (auto pre : {Preconditioner::Jacobi, Preconditioner::IncompleteLu, Preconditioner::Amg,
+                     Preconditioner::None}) {
       SparseSolverParams p{method, pre, 1e-12, 5000, false};
       Vector x;
       const auto report = solve(a, b, x, p);
@@ -41,22 +46,87 @@ TEST(SparseSolver, EveryMethodAndPreconditionerSolvesThePoissonProblem) {
 TEST(SparseSolver, ReportsNonConvergence) {
   const SparseMatrix a = poisson(500);
   const Vector b = Vector::Ones(500);
-  Vector x;
-  const auto report =
-      solve(a, b, x, {KrylovMethod::ConjugateGradient, Preconditioner::None, 1e-14, 3, false});
-  EXPECT_FALSE(report.converged);
-  EXPECT_EQ(report.iterations, 3);
+  for (auto pre : {Preconditioner::None, Preconditioner::Amg}) {
+    Vector x;
+    const auto report = solve(a, b, x, {KrylovMethod::ConjugateGradient, pre, 1e-14, 1, false});
+    EXPECT_FALSE(report.converged) << to_string(pre);
+    EXPECT_EQ(report.iterations, 1) << to_string(pre);
+  }
 }
 
+/// The 5-point Laplacian on an m x m grid of (0,1)^2 with u = 0 on the boundary, plus a first-
+/// order upwind convection c du/dx (c > 0 makes it nonsymmetric), scaled by h^2.
+SparseMatrix grid_operator(int m, double c) {
+  const double h = 1.0 / (m + 1);
+  std::vector<Eigen::Triplet<double>> t;
+  const auto id = [m](int i, int j) { return i * m + j; };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      t.emplace_back(id(i, j), id(i, j), 4.0 + c * h);
+      if (i > 0) t.emplace_back(id(i, j), id(i - 1, j), -1.0 - c * h);
+      if (i + 1 < m) t.emplace_back(id(i, j), id(i + 1, j), -1.0);
+      if (j > 0) t.emplace_back(id(i, j), id(i, j - 1), -1.0);
+      if (j + 1 < m) t.emplace_back(id(i, j), id(i, j + 1), -1.0);
+    }
+  SparseMatrix a(m * m, m * m);
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
+TEST(SparseSolver, MultigridIterationsDoNotGrowWithTheGridWhileJacobiDoes) {
+  // -lap u = 2 (x(1-x) + y(1-y)) has u = x(1-x) y(1-y), which the 5-point stencil differentiates
+  // exactly (quadratic in each direction), so the discrete solution is the exact one.
+  std::vector<int> amg_iterations, jacobi_iterations;
+  for (int m : {32, 64, 128}) {
+    const double h = 1.0 / (m + 1);
+    const SparseMatrix a = grid_operator(m, 0.0);
+    Vector b(m * m), exact(m * m);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        const double x = (i + 1) * h, y = (j + 1) * h;
+        b[i * m + j] = 2.0 * (x * (1 - x) + y * (1 - y)) * h * h;
+        exact[i * m + j] = x * (1 - x) * y * (1 - y);
+      }
+    for (auto pre : {Preconditioner::Amg, Preconditioner::Jacobi}) {
+      Vector u;
+      const auto r = solve(a, b, u, {KrylovMethod::BiCgStab, pre, 1e-10, 5000, false});
+      ASSERT_TRUE(r.converged) << m << " " << to_string(pre);
+      EXPECT_LT((u - exact).cwiseAbs().maxCoeff(), 1e-9) << m << " " << to_string(pre);
+      (pre == Preconditioner::Amg ? amg_iterations : jacobi_iterations).push_back(r.iterations);
+    }
+  }
+  // Jacobi's count grows about as 1/h (twice per refinement); one V-cycle a step keeps AMG's flat.
+  EXPECT_GT(jacobi_iterations[2], 3 * jacobi_iterations[0]);
+  EXPECT_LE(amg_iterations[2], amg_iterations[0] + 3);
+  EXPECT_LE(amg_iterations[2], 12);
+}
+
+TEST(SparseSolver, MultigridBiCgStabSolvesANonsymmetricSystemLikeEigens) {
+  const int m = 40;
+  const SparseMatrix a = grid_operator(m, 20.0);
+  Vector b(m * m);
+  for (int k = 0; k < m * m; ++k) b[k] = std::sin(0.1 * k) + 1.0;
+  Vector with_amg, with_jacobi;
+  ASSERT_TRUE(solve(a, b, with_amg, {KrylovMethod::BiCgStab, Preconditioner::Amg, 1e-11, 500,
+                                     false}).converged);
+  ASSERT_TRUE(solve(a, b, with_jacobi, {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-11,
+                                        5000, false}).converged);
+  EXPECT_LT((a * with_amg - b).norm() / b.norm(), 1e-11);
+  EXPECT_LT((with_amg - with_jacobi).norm() / with_jacobi.norm(), 1e-8);
+}
+
+// hypre's PCG takes its first step before it tests the residual: at most one iteration.
 TEST(SparseSolver, WarmStartFromTheSolutionNeedsNoIteration) {
   const SparseMatrix a = poisson(50);
   const Vector b = Vector::Ones(50);
   Vector x;
   solve(a, b, x, {KrylovMethod::ConjugateGradient, Preconditioner::Jacobi, 1e-12, 1000, false});
-  const auto again =
-      solve(a, b, x, {KrylovMethod::ConjugateGradient, Preconditioner::Jacobi, 1e-10, 1000, true});
-  EXPECT_TRUE(again.converged);
-  EXPECT_EQ(again.iterations, 0);
+  for (auto pre : {Preconditioner::Jacobi, Preconditioner::Amg}) {
+    Vector warm = x;
+    const auto again = solve(a, b, warm, {KrylovMethod::ConjugateGradient, pre, 1e-10, 1000, true});
+    EXPECT_TRUE(again.converged) << to_string(pre);
+    EXPECT_LE(again.iterations, pre == Preconditioner::Amg ? 1 : 0) << to_string(pre);
+  }
 }
 
 }  // namespace

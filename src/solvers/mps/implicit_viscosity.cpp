@@ -1,5 +1,6 @@
 #include "solvers/mps/implicit_viscosity.hpp"
 
+#include <array>
 #include <numeric>
 
 #include "core/parallel.hpp"
@@ -85,18 +86,28 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     rhs_.row(static_cast<Eigen::Index>(k)) = known.transpose();
   });
 
+  // The components share the matrix and are independent: each is one Krylov solve, run side by
+  // side (one thread each; Eigen's own loops stay serial inside a parallel region, so the
+  // result is the same for any thread count).
+  std::array<linalg::Vector, D> u;
+  std::array<linalg::SolveReport, D> reports;
+  for (int a = 0; a < D; ++a) {
+    u[a].resize(static_cast<Eigen::Index>(rows));
+    for (std::size_t k = 0; k < rows; ++k)
+      u[a][static_cast<Eigen::Index>(k)] = velocity[particle_of_[k]][a];
+  }
+  for_each_index(D, [&](std::size_t a) {
+    linalg::Vector rhs = rhs_.col(static_cast<Eigen::Index>(a));
+    reports[a] = linalg::solve(matrix_, rhs, u[a], params);
+  });
   linalg::SolveReport worst{0, 0.0, true};
   for (int a = 0; a < D; ++a) {
-    linalg::Vector u(static_cast<Eigen::Index>(rows));
-    for (std::size_t k = 0; k < rows; ++k)
-      u[static_cast<Eigen::Index>(k)] = velocity[particle_of_[k]][a];
-    const auto report = linalg::solve(matrix_, rhs_.col(a), u, params);
-    if (!report.converged) return report;
-    if (report.iterations >= worst.iterations) worst = report;
-    for_each_index(rows, [&](std::size_t k) {
-      velocity[particle_of_[k]][a] = u[static_cast<Eigen::Index>(k)];
-    });
+    if (!reports[a].converged) return reports[a];
+    if (reports[a].iterations >= worst.iterations) worst = reports[a];
   }
+  for_each_index(rows, [&](std::size_t k) {
+    for (int a = 0; a < D; ++a) velocity[particle_of_[k]][a] = u[a][static_cast<Eigen::Index>(k)];
+  });
   return worst;
 }
 

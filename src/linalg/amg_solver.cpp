@@ -1,0 +1,162 @@
+#include "linalg/amg_solver.hpp"
+
+#include <HYPRE.h>
+#include <HYPRE_krylov.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace freshflow::linalg {
+namespace {
+
+/// The MPI world and hypre's state, made on first use and torn down at exit.
+class HypreRuntime {
+ public:
+  static void ensure() { static HypreRuntime runtime; }
+
+ private:
+  HypreRuntime() {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      owns_mpi_ = true;
+    }
+    HYPRE_Init();
+  }
+  ~HypreRuntime() {
+    HYPRE_Finalize();
+    int finalised = 0;
+    MPI_Finalized(&finalised);
+    if (owns_mpi_ && !finalised) MPI_Finalize();
+  }
+  bool owns_mpi_ = false;
+};
+
+/// A hypre IJ (CSR) matrix copied from Eigen's row-major one; destroyed with the object.
+class HypreMatrix {
+ public:
+  explicit HypreMatrix(const SparseMatrix& a) {
+    const auto n = static_cast<HYPRE_BigInt>(a.rows());
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij_);
+    HYPRE_IJMatrixSetObjectType(ij_, HYPRE_PARCSR);
+    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(n));
+    std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n));
+    std::iota(rows.begin(), rows.end(), HYPRE_BigInt{0});
+    const int* outer = a.outerIndexPtr();
+    for (std::size_t i = 0; i < sizes.size(); ++i) sizes[i] = outer[i + 1] - outer[i];
+    HYPRE_IJMatrixSetRowSizes(ij_, sizes.data());
+    HYPRE_IJMatrixInitialize(ij_);
+    HYPRE_IJMatrixSetValues(ij_, static_cast<HYPRE_Int>(n), sizes.data(), rows.data(),
+                            a.innerIndexPtr(), a.valuePtr());
+    HYPRE_IJMatrixAssemble(ij_);
+    HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
+  }
+  ~HypreMatrix() { HYPRE_IJMatrixDestroy(ij_); }
+  HypreMatrix(const HypreMatrix&) = delete;
+  HypreMatrix& operator=(const HypreMatrix&) = delete;
+  HYPRE_ParCSRMatrix get() const { return parcsr_; }
+
+ private:
+  HYPRE_IJMatrix ij_ = nullptr;
+  HYPRE_ParCSRMatrix parcsr_ = nullptr;
+};
+
+/// A hypre IJ vector holding a copy of an Eigen vector.
+class HypreVector {
+ public:
+  explicit HypreVector(const Vector& v) : size_(static_cast<HYPRE_Int>(v.size())) {
+    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, size_ - 1, &ij_);
+    HYPRE_IJVectorSetObjectType(ij_, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(ij_);
+    HYPRE_IJVectorSetValues(ij_, size_, nullptr, v.data());  // nullptr: rows 0..size-1
+    HYPRE_IJVectorAssemble(ij_);
+    HYPRE_IJVectorGetObject(ij_, reinterpret_cast<void**>(&par_));
+  }
+  ~HypreVector() { HYPRE_IJVectorDestroy(ij_); }
+  HypreVector(const HypreVector&) = delete;
+  HypreVector& operator=(const HypreVector&) = delete;
+  HYPRE_ParVector get() const { return par_; }
+  void copy_to(Vector& v) const { HYPRE_IJVectorGetValues(ij_, size_, nullptr, v.data()); }
+
+ private:
+  HYPRE_Int size_;
+  HYPRE_IJVector ij_ = nullptr;
+  HYPRE_ParVector par_ = nullptr;
+};
+
+/// BoomerAMG as a one-V-cycle preconditioner, with the settings of amg_solver.hpp.
+class BoomerAmg {
+ public:
+  explicit BoomerAmg(double average_row_entries) {
+    HYPRE_BoomerAMGCreate(&amg_);
+    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
+    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
+    HYPRE_BoomerAMGSetStrongThreshold(amg_, average_row_entries > 100.0 ? 0.5 : 0.25);
+    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
+    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
+    HYPRE_BoomerAMGSetMaxIter(amg_, 1);
+    HYPRE_BoomerAMGSetTol(amg_, 0.0);
+    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+  }
+  ~BoomerAmg() { HYPRE_BoomerAMGDestroy(amg_); }
+  BoomerAmg(const BoomerAmg&) = delete;
+  BoomerAmg& operator=(const BoomerAmg&) = delete;
+  HYPRE_Solver get() const { return amg_; }
+
+ private:
+  HYPRE_Solver amg_ = nullptr;
+};
+
+}  // namespace
+
+SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
+                           const SparseSolverParams& params) {
+  HypreRuntime::ensure();
+  const HypreMatrix matrix(a);
+  const HypreVector rhs(b);
+  const HypreVector solution(x);
+  const BoomerAmg amg(static_cast<double>(a.nonZeros()) / static_cast<double>(a.rows()));
+  HYPRE_Solver krylov = nullptr;
+  HYPRE_Int iterations = 0;
+  HYPRE_Real residual = 0.0;
+  if (params.method == KrylovMethod::ConjugateGradient) {
+    HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &krylov);
+    HYPRE_ParCSRPCGSetTol(krylov, params.tolerance);
+    HYPRE_ParCSRPCGSetTwoNorm(krylov, 1);  // |r| / |b|, as the Eigen path
+    HYPRE_ParCSRPCGSetMaxIter(krylov, params.max_iterations);
+    HYPRE_ParCSRPCGSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg.get());
+    HYPRE_ParCSRPCGSetup(krylov, matrix.get(), rhs.get(), solution.get());
+    HYPRE_ParCSRPCGSolve(krylov, matrix.get(), rhs.get(), solution.get());
+    HYPRE_ParCSRPCGGetNumIterations(krylov, &iterations);
+    HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(krylov, &residual);
+    HYPRE_ParCSRPCGDestroy(krylov);
+  } else {
+    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_SELF, &krylov);
+    HYPRE_ParCSRBiCGSTABSetTol(krylov, params.tolerance);
+    HYPRE_ParCSRBiCGSTABSetMaxIter(krylov, params.max_iterations);
+    HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup,
+                                   amg.get());
+    HYPRE_ParCSRBiCGSTABSetup(krylov, matrix.get(), rhs.get(), solution.get());
+    HYPRE_ParCSRBiCGSTABSolve(krylov, matrix.get(), rhs.get(), solution.get());
+    HYPRE_ParCSRBiCGSTABGetNumIterations(krylov, &iterations);
+    HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(krylov, &residual);
+    HYPRE_ParCSRBiCGSTABDestroy(krylov);
+  }
+  HYPRE_ClearAllErrors();  // non-convergence is reported below, not through hypre's flag
+  solution.copy_to(x);
+  SolveReport report;
+  report.iterations = static_cast<int>(iterations);
+  report.relative_residual = static_cast<double>(residual);
+  report.converged = std::isfinite(report.relative_residual) &&
+                     report.relative_residual <= params.tolerance && x.allFinite();
+  return report;
+}
+
+}  // namespace freshflow::linalg

@@ -1,0 +1,29 @@
+#pragma once
+// Algebraic multigrid for the per-step sparse systems: hypre's BoomerAMG as the preconditioner
+// of hypre's own Krylov solvers (`solver.*.preconditioner = "amg"`).
+//
+// Why: the pressure equation's stencil (the 4.1 l0 Laplacian, about 50 entries a row in 2D)
+// and its Dirichlet nodes only at the free surface make Jacobi-BiCGSTAB take 150 iterations at
+// 2 mm in the pipe, growing about as 1/l0; one V-cycle per Krylov iteration makes the count
+// nearly independent of the resolution (4-6 at 2 mm). Measured in docs/performance.md.
+//
+// The hierarchy is set up anew for each solve: the particles move, so the matrix and its
+// pattern change every step. Settings (hypre's guidance for 2D/3D diffusion problems, chosen
+// for setup cost because the setup is paid every step):
+//   HMIS coarsening, extended+i interpolation with at most 4 entries a row, strength threshold
+//   0.25 (2D-like) or 0.5 (dense 3D stencils), aggressive coarsening on the first level,
+//   one sweep of hybrid symmetric Gauss-Seidel down and up, one V-cycle per application.
+// hypre is built with MPI in Debian: the program runs as a single process (a singleton MPI
+// world), initialised on the first solve and finalised at exit.
+
+#include "linalg/sparse_solver.hpp"
+
+namespace freshflow::linalg {
+
+/// Solves A x = b with BoomerAMG-preconditioned BiCGSTAB (params.method bicgstab) or conjugate
+/// gradients (cg; A must be symmetric positive definite), from the initial guess in x, to
+/// |b - A x| / |b| <= params.tolerance within params.max_iterations.
+SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
+                           const SparseSolverParams& params);
+
+}  // namespace freshflow::linalg
