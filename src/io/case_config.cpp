@@ -52,6 +52,10 @@ ImpsParams read_mps(CaseReader& r) {
       r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric"}) == "symmetric"
           ? ImpsParams::ViscousStress::Symmetric
           : ImpsParams::ViscousStress::Laplacian;
+  p.no_slip_ghosts =
+      r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
+          ? ImpsParams::NoSlipGhosts::Implicit
+          : ImpsParams::NoSlipGhosts::Lagged;
   return p;
 }
 
@@ -333,7 +337,14 @@ CaseConfig read_case(CaseReader& reader) {
   c.wall = read_wall(reader);
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);
-  c.viscosity_solver = read_solver(reader, "solver.viscosity", "cg");
+  // Implicit ghosts make the viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
+  const bool symmetric_viscosity = c.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Lagged;
+  c.viscosity_solver =
+      read_solver(reader, "solver.viscosity", symmetric_viscosity ? "cg" : "bicgstab");
+  if (!symmetric_viscosity && c.viscosity_solver.method == linalg::KrylovMethod::ConjugateGradient)
+    throw InputError("solver.viscosity.method",
+                     "cg needs a symmetric matrix; mps.no_slip_ghosts = \"implicit\" makes it "
+                     "nonsymmetric (use bicgstab)");
   c.mps.picard_iterations =
       static_cast<int>(reader.integer("solver.viscosity.picard_iterations", 1, 1, 100));
   c.mps.picard_tolerance = reader.real("solver.viscosity.picard_tolerance", c.mps.picard_tolerance,

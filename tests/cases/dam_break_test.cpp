@@ -135,6 +135,23 @@ TEST(DamBreak, ViscousConcreteIsStableAtTheThesisStepAndSlowerThanWater) {
   EXPECT_EQ(summary["stray_fluid_particles"].get<long>(), 0);
 }
 
+TEST(DamBreak, ImplicitGhostsHoldTheViscousCollapseAtTwiceTheThesisStep) {
+  // 4 mm at dt = 2e-3 s: dt mu / (rho l0^2) = 21, the stiffness of the thesis's 2 mm / 5e-4 s
+  // case at a quarter of its particles. With lagged ghosts (`--set mps.no_slip_ghosts=lagged`)
+  // the bottom row slides off the floor and the run blows up at t = 0.176 s (measured,
+  // docs/dam_break.md); with the ghosts inside the solve the collapse stays as slow as at 1e-3 s
+  // (largest speed 0.32 m/s at 0.1 s there).
+  ScratchDir scratch("dam_break_stiff");
+  const auto summary = run_case("cases/verification/dam_break_viscous.toml",
+                                "--set run.time_step=0.002 --set run.end_time=0.3", scratch);
+  ASSERT_EQ(summary["status"], "finished");
+  const auto speed = testing::read_series(scratch / "run" / "timeseries.csv", "max_speed_m_s");
+  for (const auto& [t, v] : speed) ASSERT_LT(v, 0.6) << "t = " << t;
+  const auto front = testing::read_series(scratch / "run" / "timeseries.csv", "front_position_m");
+  EXPECT_GT(front.back().second, 0.2 + 0.01);
+  EXPECT_EQ(summary["stray_fluid_particles"].get<long>(), 0);
+}
+
 struct BadDamBreak {
   const char* name;
   const char* assignment;

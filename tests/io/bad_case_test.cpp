@@ -118,6 +118,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_preconditioner", "solver.pressure.preconditioner=multigrid",
                 "solver.pressure.preconditioner"},
         BadCase{"unknown_section", "pipe.diameter=0.1", "pipe.diameter"},
+        BadCase{"cg_with_implicit_ghosts",
+                std::string(kGoodCase) +
+                    "[mps]\nno_slip_ghosts = \"implicit\"\n[solver.viscosity]\nmethod = \"cg\"\n",
+                "solver.viscosity.method"},
+        BadCase{"unknown_ghosts", "mps.no_slip_ghosts=explicit", "mps.no_slip_ghosts"},
         BadCase{"time_step_beyond_end", "run.time_step=1", "run.time_step"},
         BadCase{"pipe_zero_flow_rate", pipe_case(kPipe + "flow_rate = 0.0\n"), "pipe.flow_rate"},
         BadCase{"pipe_negative_flow_rate", pipe_case(kPipe + "flow_rate = -1e-3\n"),

@@ -1,6 +1,7 @@
 #include "solvers/mps/implicit_viscosity.hpp"
 
 #include <array>
+#include <algorithm>
 #include <numeric>
 
 #include "core/parallel.hpp"
@@ -42,35 +43,31 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     }
   const std::size_t rows = particle_of_.size();
 
-  // Row sizes first (fluid neighbours + diagonal), then the entries in neighbour order; the
-  // neighbour lists hold no duplicates, so no merging is needed, only sorting by column.
-  std::vector<int> row_size(rows, 0);
-  for_each_index(rows, [&](std::size_t k) {
-    int count = 1;
-    for (auto j : problem.neighbors.neighbors(particle_of_[k])) count += unknown_of_[j] >= 0;
-    row_size[k] = count;
-  });
-  std::vector<int> outer(rows + 1, 0);
-  std::partial_sum(row_size.begin(), row_size.end(), outer.begin() + 1);
-  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  matrix_.resizeNonZeros(outer[rows]);
-  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
+  // Each row's entries are collected (an implicit ghost adds the fluid particles of its mirror
+  // stencil, which may repeat a neighbour), sorted and merged by column, then packed into CSR.
+  std::vector<std::vector<std::pair<int, double>>> row_entries(rows);
   rhs_.resize(static_cast<Eigen::Index>(rows), D);
-
+  const WallGhosts<D>* ghosts = problem.ghosts;
   for_each_index(rows, [&](std::size_t k) {
     const std::size_t i = particle_of_[k];
-    std::vector<std::pair<int, double>> entries;
-    entries.reserve(static_cast<std::size_t>(row_size[k]));
+    auto& entries = row_entries[k];
+    entries.clear();
     double diagonal = 1.0;
     Vec<D> known = velocity[i];
     for (auto j : problem.neighbors.neighbors(i)) {
       const double a = pair_coefficient(problem, ops, i, j, unknown_of_[j] >= 0);
       if (a == 0.0 && unknown_of_[j] < 0) continue;
       diagonal += a;
-      if (unknown_of_[j] >= 0)
+      if (unknown_of_[j] >= 0) {
         entries.emplace_back(unknown_of_[j], -a);
-      else
-        known += a * velocity[j];  // walls: their prescribed velocity
+      } else if (ghosts && ghosts->gain[j] != 0.0) {  // u_j = offset_j - gain_j sum_f c_sf u_f
+        known += a * ghosts->offset[j];
+        const auto& stencil = ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])];
+        for (const auto& [f, c] : stencil)
+          if (unknown_of_[f] >= 0) entries.emplace_back(unknown_of_[f], a * ghosts->gain[j] * c);
+      } else {
+        known += a * velocity[j];  // walls: their prescribed (or lagged ghost) velocity
+      }
     }
     if (problem.drag) {
       diagonal += (*problem.drag)[i];
@@ -79,11 +76,28 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     entries.emplace_back(static_cast<int>(k), diagonal);
     std::sort(entries.begin(), entries.end(),
               [](const auto& l, const auto& r) { return l.first < r.first; });
-    for (int e = 0; e < row_size[k]; ++e) {
-      matrix_.innerIndexPtr()[outer[k] + e] = entries[static_cast<std::size_t>(e)].first;
-      matrix_.valuePtr()[outer[k] + e] = entries[static_cast<std::size_t>(e)].second;
+    std::size_t merged = 0;
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      if (merged > 0 && entries[merged - 1].first == entries[e].first)
+        entries[merged - 1].second += entries[e].second;
+      else
+        entries[merged++] = entries[e];
     }
+    entries.resize(merged);
     rhs_.row(static_cast<Eigen::Index>(k)) = known.transpose();
+  });
+  std::vector<int> outer(rows + 1, 0);
+  for (std::size_t k = 0; k < rows; ++k)
+    outer[k + 1] = outer[k] + static_cast<int>(row_entries[k].size());
+  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+  matrix_.resizeNonZeros(outer[rows]);
+  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
+  for_each_index(rows, [&](std::size_t k) {
+    const auto& entries = row_entries[k];
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      matrix_.innerIndexPtr()[outer[k] + static_cast<int>(e)] = entries[e].first;
+      matrix_.valuePtr()[outer[k] + static_cast<int>(e)] = entries[e].second;
+    }
   });
 
   // The components share the matrix and are independent: each is one Krylov solve, run side by

@@ -9,8 +9,9 @@
 // with C the lattice-normalised Laplacian coefficient (mps_operators.hpp). Unknowns are the
 // fluid particles' velocities; wall and dummy particles carry their prescribed (no-slip) wall
 // velocity and go to the right side; a fluid-wall pair takes the fluid particle's viscosity.
-// The matrix is symmetric positive definite and the same for every component, so one matrix is
-// assembled and solved for the d components in turn.
+// The matrix is the same for every component, so one matrix is assembled and the d components
+// are solved side by side; it is symmetric positive definite with the walls' velocities given
+// (lagged ghosts), nonsymmetric with implicit ghosts (`mps.no_slip_ghosts`).
 // Missing neighbours at a free surface drop out of the sum (a zero normal gradient).
 // A slipping wall drops out too and acts through the wall drag of wall_friction.hpp: a term
 // drag_i u**_i on the left, its normal part drag_rhs_i on the right.
@@ -22,6 +23,7 @@
 #include "linalg/sparse_solver.hpp"
 #include "models/walls/wall_reaction.hpp"
 #include "solvers/mps/mps_operators.hpp"
+#include "solvers/mps/wall_ghosts.hpp"
 
 namespace freshflow {
 
@@ -35,6 +37,10 @@ struct ViscosityProblem {
   const std::vector<std::uint8_t>* decoupled = nullptr;  ///< walls outside the coupling
   const std::vector<double>* drag = nullptr;             ///< wall drag on the diagonal
   const std::vector<Vec<D>>* drag_rhs = nullptr;         ///< its normal part, given back
+  /// The no-slip ghosts taken implicitly (wall_ghosts.hpp): a wall neighbour j enters as
+  /// offset_j - gain_j sum_f c_sf u**_f, which makes the matrix nonsymmetric (BiCGSTAB).
+  /// nullptr: the walls' velocities as given (lagged ghosts).
+  const WallGhosts<D>* ghosts = nullptr;
 };
 
 template <int D>

@@ -37,6 +37,11 @@ struct ImpsParams {
   enum class ViscousStress { Laplacian, Symmetric };
   ViscousStress viscous_stress = ViscousStress::Laplacian;
   double picard_tolerance = 1e-3;
+  /// The no-slip walls' ghost velocities in the viscosity solve (`mps.no_slip_ghosts`,
+  /// wall_ghosts.hpp): "lagged" evaluates them from u^n, "implicit" keeps them as a map of the
+  /// unknown fluid velocities (a nonsymmetric matrix: the viscosity solve needs bicgstab).
+  enum class NoSlipGhosts { Lagged, Implicit };
+  NoSlipGhosts no_slip_ghosts = NoSlipGhosts::Lagged;
 };
 
 }  // namespace freshflow

@@ -195,56 +195,72 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
 template <int D>
 void ImpsSolver<D>::set_ghost_velocities() {
   const double spacing = config_.run.spacing;
-  std::vector<Vec<D>> mirror_gap(particles_.size(), Vec<D>::Zero());  // V(m_s) - u(m_s)
-  for_each_index(particles_.size(), [&](std::size_t s) {
+  const std::size_t n = particles_.size();
+  auto& g = ghosts_;
+  g.offset.assign(n, Vec<D>::Zero());
+  g.gain.assign(n, 0.0);
+  g.source.assign(n, -1);
+  g.stencil.resize(n);
+  std::vector<Vec<D>> wall_at_mirror(n, Vec<D>::Zero());
+  std::vector<std::uint8_t> has_mirror(n, 0);
+  for_each_index(n, [&](std::size_t s) {
+    g.stencil[s].clear();
     if (particles_.type[s] != ParticleType::Wall || particles_.wall_layer[s] != 0) return;
     const auto& x = particles_.position;
-    const auto& u = particles_.velocity;
-    Vec<D> centroid = Vec<D>::Zero(), mean = Vec<D>::Zero();
+    Vec<D> centroid = Vec<D>::Zero();
     double weight = 0.0;
     for (auto f : search_.neighbors(s)) {
       if (particles_.type[f] != ParticleType::Fluid) continue;
       const double w = ops_.kernel().weight((x[f] - x[s]).norm());
       centroid += w * x[f];
-      mean += w * u[f];
       weight += w;
     }
     if (weight <= 0.0) return;
     centroid /= weight;
-    mean /= weight;
     // The mirror point of s across the wall surface (l0/2 from s along the normal, which points
     // to the fluid's centroid), and the fluid velocity there, linearly corrected from the
     // Shepard mean at the centroid: exact for a linear velocity field, so a curved wall's
-    // mirror is not biased by where its fluid neighbours happen to sit.
+    // mirror is not biased by where its fluid neighbours happen to sit (wall_ghosts.hpp).
     const Vec<D> towards = centroid - x[s];
     if (towards.norm() <= 0.0) return;
     const Vec<D> mirror = x[s] + spacing * towards.normalized();
-    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero(), flux = moment;
+    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();
+    for (auto f : search_.neighbors(s)) {
+      if (particles_.type[f] != ParticleType::Fluid) continue;
+      const Vec<D> d = x[f] - centroid;
+      moment += ops_.kernel().weight((x[f] - x[s]).norm()) * d * d.transpose();
+    }
+    Vec<D> slope = Vec<D>::Zero();  // M^-1 (m - centroid)
+    if (std::abs(moment.determinant()) > 1e-6 * std::pow(moment.trace() / D, D))
+      slope = moment.inverse() * (mirror - centroid);
     for (auto f : search_.neighbors(s)) {
       if (particles_.type[f] != ParticleType::Fluid) continue;
       const double w = ops_.kernel().weight((x[f] - x[s]).norm());
-      const Vec<D> d = x[f] - centroid;
-      moment += w * d * d.transpose();
-      flux += w * (u[f] - mean) * d.transpose();
+      if (w == 0.0) continue;
+      g.stencil[s].emplace_back(f, w / weight + w * (x[f] - centroid).dot(slope));
     }
-    Vec<D> at_mirror = mean;
-    if (std::abs(moment.determinant()) > 1e-6 * std::pow(moment.trace() / D, D))
-      at_mirror += flux * moment.inverse() * (mirror - centroid);
     // The wall's own velocity at the mirror point, not at s: the no-slip condition is on the
     // velocity relative to the wall's rigid motion V(x), w = u - V, odd across the surface. For
     // a translation V(mirror) = V(s); for a rotating cylinder V(s) is omega l0 short of
     // V(mirror), and taking u[s] made the inner cylinder's ghosts act as a wall turning
     // slower (the 6.7 % profile error of Table 4.1 at 5 mm, 13.6 % at 10 mm).
     const int m = particles_.wall_motion[s];
-    const Vec<D> wall_at_mirror =
-        m >= 0 ? motions_[static_cast<std::size_t>(m)].velocity_at(mirror) : u[s];
-    mirror_gap[s] = wall_at_mirror - at_mirror;
+    wall_at_mirror[s] =
+        m >= 0 ? motions_[static_cast<std::size_t>(m)].velocity_at(mirror) : particles_.velocity[s];
+    has_mirror[s] = 1;
   });
-  for_each_index(particles_.size(), [&](std::size_t j) {
+  for_each_index(n, [&](std::size_t j) {
     if (!is_wall(particles_.type[j])) return;
     const auto s = static_cast<std::size_t>(particles_.pressure_source[j]);
-    predicted_velocity_[j] =
-        particles_.velocity[j] + (2.0 * particles_.wall_layer[j] + 1.0) * mirror_gap[s];
+    g.offset[j] = particles_.velocity[j];
+    if (!has_mirror[s]) return;
+    const double gain = 2.0 * particles_.wall_layer[j] + 1.0;
+    g.offset[j] += gain * wall_at_mirror[s];
+    g.gain[j] = gain;
+    g.source[j] = static_cast<std::int64_t>(s);
+  });
+  for_each_index(n, [&](std::size_t j) {  // the lagged ghosts: the map at u^n
+    if (is_wall(particles_.type[j])) predicted_velocity_[j] = g.velocity_of(j, particles_.velocity);
   });
 }
 
@@ -293,6 +309,9 @@ void ImpsSolver<D>::solve_viscosity() {
     problem.drag = &friction_.drag();
     problem.drag_rhs = &friction_.drag_rhs();
   }
+  const bool implicit_ghosts =
+      config_.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Implicit;
+  if (implicit_ghosts) problem.ghosts = &ghosts_;
   const auto& solver = config_.viscosity_solver;
   update_viscosity(particles_.velocity);  // lagged: the viscosity of u^n
   set_ghost_velocities();
@@ -323,6 +342,11 @@ void ImpsSolver<D>::solve_viscosity() {
       fail_unconverged("viscosity", report, solver);
     }
   }
+  if (implicit_ghosts)  // the walls' ghosts of the solved u**, for the reactions
+    for_each_index(particles_.size(), [&](std::size_t j) {
+      if (is_wall(particles_.type[j]))
+        predicted_velocity_[j] = ghosts_.velocity_of(j, predicted_velocity_);
+    });
   if (!motions_.empty()) {
     std::vector<Vec<D>> centres;
     for (const auto& m : motions_) centres.push_back(m.centre);

@@ -29,6 +29,7 @@
 #include "solvers/mps/pressure_poisson.hpp"
 #include "solvers/solver_state.hpp"
 #include "solvers/mps/wall_friction.hpp"
+#include "solvers/mps/wall_ghosts.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -124,6 +125,7 @@ class ImpsSolver {
   std::vector<WallReaction<D>> reactions_;
   double time_ = 0.0;
   long step_ = 0;
+  WallGhosts<D> ghosts_;  // the no-slip walls' velocities as a map of the fluid's
   StepStats stats_;
 };
 
