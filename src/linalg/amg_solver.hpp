@@ -22,7 +22,8 @@ namespace freshflow::linalg {
 
 /// Solves A x = b with BoomerAMG-preconditioned BiCGSTAB (params.method bicgstab) or conjugate
 /// gradients (cg; A must be symmetric positive definite), from the initial guess in x, to
-/// |b - A x| / |b| <= params.tolerance within params.max_iterations.
+/// |b - A x| / |b| <= params.tolerance within params.max_iterations. Call it from the main
+/// thread only, one solve at a time (MPI is initialised MPI_THREAD_FUNNELED).
 SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
                            const SparseSolverParams& params);
 

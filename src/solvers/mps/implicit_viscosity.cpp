@@ -1,7 +1,7 @@
 #include "solvers/mps/implicit_viscosity.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 #include "core/parallel.hpp"
@@ -110,10 +110,16 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     for (std::size_t k = 0; k < rows; ++k)
       u[a][static_cast<Eigen::Index>(k)] = velocity[particle_of_[k]][a];
   }
-  for_each_index(D, [&](std::size_t a) {
+  const auto solve_component = [&](std::size_t a) {
     linalg::Vector rhs = rhs_.col(static_cast<Eigen::Index>(a));
     reports[a] = linalg::solve(matrix_, rhs, u[a], params);
-  });
+  };
+  if (params.preconditioner == linalg::Preconditioner::Amg) {
+    // hypre is called from the main thread only (MPI_THREAD_FUNNELED, amg_solver.cpp).
+    for (std::size_t a = 0; a < D; ++a) solve_component(a);
+  } else {
+    for_each_index(D, solve_component);
+  }
   linalg::SolveReport worst{0, 0.0, true};
   for (int a = 0; a < D; ++a) {
     if (!reports[a].converged) return reports[a];
