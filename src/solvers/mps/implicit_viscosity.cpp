@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/parallel.hpp"
+#include "linalg/row_entries.hpp"
 
 namespace freshflow {
 namespace {
@@ -74,16 +75,7 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
       known += (*problem.drag_rhs)[i];
     }
     entries.emplace_back(static_cast<int>(k), diagonal);
-    std::sort(entries.begin(), entries.end(),
-              [](const auto& l, const auto& r) { return l.first < r.first; });
-    std::size_t merged = 0;
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      if (merged > 0 && entries[merged - 1].first == entries[e].first)
-        entries[merged - 1].second += entries[e].second;
-      else
-        entries[merged++] = entries[e];
-    }
-    entries.resize(merged);
+    entries.resize(linalg::merge_row_entries(entries.data(), entries.size()));
     rhs_.row(static_cast<Eigen::Index>(k)) = known.transpose();
   });
   std::vector<int> outer(rows + 1, 0);

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "core/parallel.hpp"
+#include "linalg/row_entries.hpp"
 
 namespace freshflow {
 
@@ -59,16 +60,8 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
       if (unknown_of_[s] >= 0) entries[count++] = {unknown_of_[s], -a};
     }
     entries[count++] = {static_cast<int>(k), diagonal};
-    std::sort(entries, entries + count,
-              [](const auto& l, const auto& r) { return l.first < r.first; });
-    int merged = 0;
-    for (int e = 0; e < count; ++e) {
-      if (merged > 0 && entries[merged - 1].first == entries[e].first)
-        entries[merged - 1].second += entries[e].second;
-      else
-        entries[merged++] = entries[e];
-    }
-    row_size[k] = merged;
+    row_size[k] =
+        static_cast<int>(linalg::merge_row_entries(entries, static_cast<std::size_t>(count)));
     const double divergence =
         problem.divergence_weight == 0.0
             ? 0.0
