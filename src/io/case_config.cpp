@@ -52,10 +52,9 @@ ImpsParams read_mps(CaseReader& r) {
       r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric"}) == "symmetric"
           ? ImpsParams::ViscousStress::Symmetric
           : ImpsParams::ViscousStress::Laplacian;
-  p.no_slip_ghosts =
-      r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
-          ? ImpsParams::NoSlipGhosts::Implicit
-          : ImpsParams::NoSlipGhosts::Lagged;
+  p.no_slip_ghosts = r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
+                         ? ImpsParams::NoSlipGhosts::Implicit
+                         : ImpsParams::NoSlipGhosts::Lagged;
   return p;
 }
 
@@ -96,6 +95,8 @@ linalg::SparseSolverParams read_solver(CaseReader& r, const std::string& section
   p.max_iterations =
       static_cast<int>(r.integer(section + ".max_iterations", p.max_iterations, 1, 1000000));
   p.warm_start = r.boolean(section + ".warm_start", p.warm_start);
+  p.amg_setup_interval =
+      static_cast<int>(r.integer(section + ".amg_setup_interval", p.amg_setup_interval, 1, 1000));
   return p;
 }
 

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -116,13 +117,60 @@ class BoomerAmg {
 
 }  // namespace
 
-SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
-                           const SparseSolverParams& params) {
+/// The kept hierarchy: BoomerAMG set up on some earlier matrix of the same size. hypre's
+/// BoomerAMGSolve takes the matrix it is given as its finest level, so the smoother and the
+/// residuals always see the current matrix; only the coarse levels are the old ones.
+struct AmgSolver::Hierarchy {
+  explicit Hierarchy(double average_row_entries) : amg(average_row_entries) {}
+  BoomerAmg amg;
+  Eigen::Index rows = 0;
+  int age = 0;  // solves since the setup
+};
+
+AmgSolver::AmgSolver() = default;
+AmgSolver::~AmgSolver() = default;
+AmgSolver::AmgSolver(AmgSolver&&) noexcept = default;
+AmgSolver& AmgSolver::operator=(AmgSolver&&) noexcept = default;
+
+namespace {
+
+/// A preconditioner "setup" that keeps what is there (the hierarchy is set up, or kept, by
+/// AmgSolver::solve before the Krylov solver asks).
+HYPRE_Int keep_setup(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) {
+  return 0;
+}
+
+}  // namespace
+
+SolveReport AmgSolver::solve(const SparseMatrix& a, const Vector& b, Vector& x,
+                             const SparseSolverParams& params) {
   HypreRuntime::ensure();
+  const Vector guess = x;
+  const bool kept =
+      hierarchy_ && hierarchy_->rows == a.rows() && hierarchy_->age < params.amg_setup_interval;
+  SolveReport report = solve_once(a, b, x, params, !kept);
+  if (!report.converged && kept) {  // the kept hierarchy may be what failed: once more, fresh
+    x = guess;
+    report = solve_once(a, b, x, params, true);
+  }
+  return report;
+}
+
+SolveReport AmgSolver::solve_once(const SparseMatrix& a, const Vector& b, Vector& x,
+                                  const SparseSolverParams& params, bool fresh_setup) {
   const HypreMatrix matrix(a);
   const HypreVector rhs(b);
   const HypreVector solution(x);
-  const BoomerAmg amg(static_cast<double>(a.nonZeros()) / static_cast<double>(a.rows()));
+  if (fresh_setup) {
+    hierarchy_.reset();
+    hierarchy_ = std::make_unique<Hierarchy>(static_cast<double>(a.nonZeros()) /
+                                             static_cast<double>(a.rows()));
+    HYPRE_BoomerAMGSetup(hierarchy_->amg.get(), matrix.get(), rhs.get(), solution.get());
+    hierarchy_->rows = a.rows();
+    ++setups_;
+  }
+  ++hierarchy_->age;
+  HYPRE_Solver amg = hierarchy_->amg.get();
   HYPRE_Solver krylov = nullptr;
   HYPRE_Int iterations = 0;
   HYPRE_Real residual = 0.0;
@@ -131,7 +179,7 @@ SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
     HYPRE_ParCSRPCGSetTol(krylov, params.tolerance);
     HYPRE_ParCSRPCGSetTwoNorm(krylov, 1);  // |r| / |b|, as the Eigen path
     HYPRE_ParCSRPCGSetMaxIter(krylov, params.max_iterations);
-    HYPRE_ParCSRPCGSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg.get());
+    HYPRE_ParCSRPCGSetPrecond(krylov, HYPRE_BoomerAMGSolve, keep_setup, amg);
     HYPRE_ParCSRPCGSetup(krylov, matrix.get(), rhs.get(), solution.get());
     HYPRE_ParCSRPCGSolve(krylov, matrix.get(), rhs.get(), solution.get());
     HYPRE_ParCSRPCGGetNumIterations(krylov, &iterations);
@@ -141,8 +189,7 @@ SolveReport solve_with_amg(const SparseMatrix& a, const Vector& b, Vector& x,
     HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_SELF, &krylov);
     HYPRE_ParCSRBiCGSTABSetTol(krylov, params.tolerance);
     HYPRE_ParCSRBiCGSTABSetMaxIter(krylov, params.max_iterations);
-    HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup,
-                                   amg.get());
+    HYPRE_ParCSRBiCGSTABSetPrecond(krylov, HYPRE_BoomerAMGSolve, keep_setup, amg);
     HYPRE_ParCSRBiCGSTABSetup(krylov, matrix.get(), rhs.get(), solution.get());
     HYPRE_ParCSRBiCGSTABSolve(krylov, matrix.get(), rhs.get(), solution.get());
     HYPRE_ParCSRBiCGSTABGetNumIterations(krylov, &iterations);

@@ -24,7 +24,7 @@ SolveReport run(Solver& solver, const SparseMatrix& a, const Vector& b, Vector& 
 
 template <template <class, class> class Krylov>
 SolveReport with_preconditioner(const SparseMatrix& a, const Vector& b, Vector& x,
-                                const SparseSolverParams& params) {
+                                const SparseSolverParams& params, AmgSolver& amg) {
   switch (params.preconditioner) {
     case Preconditioner::Jacobi: {
       Krylov<SparseMatrix, Eigen::DiagonalPreconditioner<double>> solver;
@@ -39,7 +39,7 @@ SolveReport with_preconditioner(const SparseMatrix& a, const Vector& b, Vector& 
       return run(solver, a, b, x, params);
     }
     case Preconditioner::Amg:
-      return solve_with_amg(a, b, x, params);
+      return amg.solve(a, b, x, params);
   }
   return {};
 }
@@ -49,18 +49,38 @@ using Cg = Eigen::ConjugateGradient<M, Eigen::Lower | Eigen::Upper, P>;
 template <class M, class P>
 using BiCg = Eigen::BiCGSTAB<M, P>;
 
-}  // namespace
-
-SolveReport solve(const SparseMatrix& a, const Vector& b, Vector& x,
-                  const SparseSolverParams& params) {
+SolveReport solve_keeping(const SparseMatrix& a, const Vector& b, Vector& x,
+                          const SparseSolverParams& params, AmgSolver& amg) {
   if (!params.warm_start || x.size() != b.size() || !x.allFinite()) x = Vector::Zero(b.size());
   if (b.size() == 0 || b.squaredNorm() == 0.0) {
     x.setZero();
     return {0, 0.0, true};
   }
   return params.method == KrylovMethod::ConjugateGradient
-             ? with_preconditioner<Cg>(a, b, x, params)
-             : with_preconditioner<BiCg>(a, b, x, params);
+             ? with_preconditioner<Cg>(a, b, x, params, amg)
+             : with_preconditioner<BiCg>(a, b, x, params, amg);
+}
+
+}  // namespace
+
+SolveReport solve(const SparseMatrix& a, const Vector& b, Vector& x,
+                  const SparseSolverParams& params) {
+  AmgSolver amg;
+  return solve_keeping(a, b, x, params, amg);
+}
+
+SparseSolver::SparseSolver() : amg_(std::make_unique<AmgSolver>()) {}
+SparseSolver::~SparseSolver() = default;
+SparseSolver::SparseSolver(SparseSolver&&) noexcept = default;
+SparseSolver& SparseSolver::operator=(SparseSolver&&) noexcept = default;
+
+SolveReport SparseSolver::solve(const SparseMatrix& a, const Vector& b, Vector& x,
+                                const SparseSolverParams& params) {
+  return solve_keeping(a, b, x, params, *amg_);
+}
+
+long SparseSolver::amg_setups() const {
+  return amg_->setups();
 }
 
 std::string to_string(KrylovMethod m) {

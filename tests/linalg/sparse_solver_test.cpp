@@ -1,5 +1,6 @@
 // The sparse solver wrapper on 1D and 2D Poisson problems with known solutions, its failure
-// report, and the multigrid path's resolution-independent iteration count.
+// report, the multigrid path's resolution-independent iteration count and its kept hierarchy,
+// and the stacked solve of several right sides.
 
 #include "linalg/sparse_solver.hpp"
 
@@ -7,6 +8,9 @@
 
 #include <cmath>
 #include <vector>
+
+#include "core/parallel.hpp"
+#include "linalg/stacked_solver.hpp"
 
 namespace freshflow::linalg {
 namespace {
@@ -107,10 +111,12 @@ TEST(SparseSolver, MultigridBiCgStabSolvesANonsymmetricSystemLikeEigens) {
   Vector b(m * m);
   for (int k = 0; k < m * m; ++k) b[k] = std::sin(0.1 * k) + 1.0;
   Vector with_amg, with_jacobi;
-  ASSERT_TRUE(solve(a, b, with_amg, {KrylovMethod::BiCgStab, Preconditioner::Amg, 1e-11, 500,
-                                     false}).converged);
-  ASSERT_TRUE(solve(a, b, with_jacobi, {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-11,
-                                        5000, false}).converged);
+  ASSERT_TRUE(
+      solve(a, b, with_amg, {KrylovMethod::BiCgStab, Preconditioner::Amg, 1e-11, 500, false})
+          .converged);
+  ASSERT_TRUE(
+      solve(a, b, with_jacobi, {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-11, 5000, false})
+          .converged);
   EXPECT_LT((a * with_amg - b).norm() / b.norm(), 1e-11);
   EXPECT_LT((with_amg - with_jacobi).norm() / with_jacobi.norm(), 1e-8);
 }
@@ -127,6 +133,63 @@ TEST(SparseSolver, WarmStartFromTheSolutionNeedsNoIteration) {
     EXPECT_TRUE(again.converged) << to_string(pre);
     EXPECT_LE(again.iterations, pre == Preconditioner::Amg ? 1 : 0) << to_string(pre);
   }
+}
+
+TEST(StackedSolver, SolvesEachColumnAsItsOwnSystemWould) {
+  // -lap u = f on a 48 x 48 grid for three right sides at once: each column's answer is the
+  // single-column solve's, to the tolerance, the residual test is on the whole block, and the
+  // result is the same on one thread and on two (rows in parallel, sums in a fixed order).
+  const int m = 48;
+  const SparseMatrix a = grid_operator(m, 0.0);
+  ColumnBlock b(m * m, 3);
+  for (int k = 0; k < m * m; ++k) b.row(k) << 1.0, std::sin(0.05 * k), 1e-3 * std::cos(0.2 * k);
+  const SparseSolverParams p{KrylovMethod::ConjugateGradient, Preconditioner::Jacobi, 1e-10, 5000,
+                             false};
+  std::vector<ColumnBlock> answers;
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    ColumnBlock x;
+    const auto report = solve_stacked(a, b, x, p);
+    ASSERT_TRUE(report.converged);
+    EXPECT_LE((b - ColumnBlock(a * x)).norm() / b.norm(), 1e-10);
+    answers.push_back(x);
+  }
+  set_thread_count(1);
+  EXPECT_EQ((answers[0] - answers[1]).cwiseAbs().maxCoeff(), 0.0);
+  for (int c = 0; c < 3; ++c) {
+    Vector alone;
+    const Vector bc = b.col(c);
+    ASSERT_TRUE(solve(a, bc, alone, p).converged);
+    // The block test bounds each column's residual by 1e-10 |B|: the small third column is
+    // as accurate in absolute terms as the others.
+    EXPECT_LT((Vector(answers[0].col(c)) - alone).norm(), 1e-7 * b.norm()) << c;
+  }
+  EXPECT_THROW(solve_stacked(a, b, answers[0],
+                             {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-10, 100, false}),
+               std::invalid_argument);
+}
+
+TEST(SparseSolver, KeptMultigridHierarchyServesLaterMatricesOfTheSameSize) {
+  // A sequence of slowly changing operators (the convection grows step by step, as a particle
+  // system's matrix drifts): a hierarchy kept for 5 solves converges as the fresh ones do, is
+  // rebuilt every 5th solve, and at once when the size changes.
+  SparseSolver solver;
+  const SparseSolverParams p{KrylovMethod::BiCgStab, Preconditioner::Amg, 1e-10, 200, false, 5};
+  for (int step = 0; step < 12; ++step) {
+    const SparseMatrix a = grid_operator(40, 0.5 * step);
+    const Vector b = Vector::Ones(a.rows());
+    Vector kept, fresh;
+    const auto r = solver.solve(a, b, kept, p);
+    const auto r_fresh = solve(a, b, fresh, {p.method, p.preconditioner, p.tolerance, 200, false});
+    ASSERT_TRUE(r.converged) << step;
+    EXPECT_LT((a * kept - b).norm() / b.norm(), 1e-10) << step;
+    EXPECT_LE(r.iterations, r_fresh.iterations + 2) << step;
+  }
+  EXPECT_EQ(solver.amg_setups(), 3);  // solves 1, 6 and 11
+  const SparseMatrix other = grid_operator(30, 0.0);
+  Vector x;
+  ASSERT_TRUE(solver.solve(other, Vector::Ones(other.rows()), x, p).converged);
+  EXPECT_EQ(solver.amg_setups(), 4);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "linalg/row_entries.hpp"
+#include "linalg/stacked_solver.hpp"
 
 namespace freshflow {
 namespace {
@@ -92,9 +93,27 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     }
   });
 
-  // The components share the matrix and are independent: each is one Krylov solve, run side by
-  // side (one thread each; Eigen's own loops stay serial inside a parallel region, so the
-  // result is the same for any thread count).
+  // The components share the matrix. Conjugate gradients solve them as one stacked system
+  // (the matrix read once an iteration for all of them, rows in parallel: stacked_solver.hpp).
+  // BiCGSTAB solves each component by itself: on the stacked system it broke down (a NaN after
+  // 199 iterations in step 186 of the viscous dam break, where the components converge in 54
+  // and 39), so they run side by side, one thread each (Eigen's own loops stay serial inside a
+  // parallel region: the same result for any thread count); hypre's multigrid takes them one
+  // after the other on the main thread (amg_solver.cpp).
+  const bool stacked = params.method == linalg::KrylovMethod::ConjugateGradient &&
+                       params.preconditioner != linalg::Preconditioner::Amg &&
+                       params.preconditioner != linalg::Preconditioner::IncompleteLu;
+  if (stacked) {
+    solution_.resize(static_cast<Eigen::Index>(rows), D);
+    for (std::size_t k = 0; k < rows; ++k)
+      solution_.row(static_cast<Eigen::Index>(k)) = velocity[particle_of_[k]].transpose();
+    const auto report = linalg::solve_stacked(matrix_, rhs_, solution_, params);
+    if (!report.converged) return report;
+    for_each_index(rows, [&](std::size_t k) {
+      velocity[particle_of_[k]] = solution_.row(static_cast<Eigen::Index>(k)).transpose();
+    });
+    return report;
+  }
   std::array<linalg::Vector, D> u;
   std::array<linalg::SolveReport, D> reports;
   for (int a = 0; a < D; ++a) {
@@ -104,10 +123,11 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
   }
   const auto solve_component = [&](std::size_t a) {
     linalg::Vector rhs = rhs_.col(static_cast<Eigen::Index>(a));
-    reports[a] = linalg::solve(matrix_, rhs, u[a], params);
+    reports[a] = params.preconditioner == linalg::Preconditioner::Amg
+                     ? amg_.solve(matrix_, rhs, u[a], params)
+                     : linalg::solve(matrix_, rhs, u[a], params);
   };
   if (params.preconditioner == linalg::Preconditioner::Amg) {
-    // hypre is called from the main thread only (MPI_THREAD_FUNNELED, amg_solver.cpp).
     for (std::size_t a = 0; a < D; ++a) solve_component(a);
   } else {
     for_each_index(D, solve_component);

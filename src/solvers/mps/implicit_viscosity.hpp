@@ -20,7 +20,7 @@
 
 #include "core/neighbor_search.hpp"
 #include "core/particles.hpp"
-#include "linalg/sparse_solver.hpp"
+#include "linalg/stacked_solver.hpp"
 #include "models/walls/wall_reaction.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/wall_ghosts.hpp"
@@ -66,7 +66,9 @@ class ImplicitViscosity {
   std::vector<int> unknown_of_;
   std::vector<std::size_t> particle_of_;
   linalg::SparseMatrix matrix_;
-  Eigen::Matrix<double, Eigen::Dynamic, D> rhs_;
+  linalg::ColumnBlock rhs_;       ///< one column per component
+  linalg::ColumnBlock solution_;  ///< the stacked solve's unknowns
+  linalg::SparseSolver amg_;      ///< the multigrid path, which may keep its hierarchy
 };
 
 }  // namespace freshflow

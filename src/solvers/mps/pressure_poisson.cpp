@@ -10,7 +10,11 @@ namespace freshflow {
 
 template <int D>
 bool PressurePoisson<D>::is_unknown(const Particles<D>& p, std::size_t i) {
-  if (p.free_surface[i]) return false;
+  return has_row(p, i) && !p.free_surface[i];
+}
+
+template <int D>
+bool PressurePoisson<D>::has_row(const Particles<D>& p, std::size_t i) {
   const auto t = p.type[i];
   return t == ParticleType::Fluid || t == ParticleType::RigidMember ||
          (t == ParticleType::Wall && p.wall_layer[i] == 0);
@@ -22,10 +26,12 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
   const std::size_t n = particles.size();
   unknown_of_.assign(n, -1);
   particle_of_.clear();
+  unknowns_ = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (is_unknown(particles, i)) {
+    if (has_row(particles, i)) {
       unknown_of_[i] = static_cast<int>(particle_of_.size());
       particle_of_.push_back(i);
+      unknowns_ += !particles.free_surface[i];
     }
   const std::size_t rows = particle_of_.size();
 
@@ -57,7 +63,14 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
       const double a = c * w * 2.0 / (problem.density[i] + problem.density[j]);
       diagonal += a;
       known += a * problem.pressure_offset[j];
-      if (unknown_of_[s] >= 0) entries[count++] = {unknown_of_[s], -a};
+      if (unknown_of_[s] >= 0 && !particles.free_surface[s])
+        entries[count++] = {unknown_of_[s], -a};
+    }
+    if (particles.free_surface[i]) {  // P = 0: its own row, scaled like the others
+      entries[0] = {static_cast<int>(k), diagonal > 0.0 ? diagonal : 1.0};
+      row_size[k] = 1;
+      rhs_[static_cast<Eigen::Index>(k)] = 0.0;
+      return;
     }
     entries[count++] = {static_cast<int>(k), diagonal};
     row_size[k] =
@@ -95,20 +108,29 @@ linalg::SolveReport PressurePoisson<D>::solve(const PressureProblem<D>& problem,
   assemble(problem, ops, particles);
   const std::size_t rows = particle_of_.size();
   linalg::Vector p(static_cast<Eigen::Index>(rows));
-  for (std::size_t k = 0; k < rows; ++k)
-    p[static_cast<Eigen::Index>(k)] = particles.pressure[particle_of_[k]];
-  if (problem.closed_domain && rows > 0) rhs_.array() -= rhs_.mean();
-  const auto report = linalg::solve(matrix_, rhs_, p, params);
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::size_t i = particle_of_[k];
+    p[static_cast<Eigen::Index>(k)] = particles.free_surface[i] ? 0.0 : particles.pressure[i];
+  }
+  if (problem.closed_domain && unknowns_ > 0) {  // the mean over the unknowns' rows
+    double mean = 0.0;
+    for (std::size_t k = 0; k < rows; ++k)
+      if (!particles.free_surface[particle_of_[k]]) mean += rhs_[static_cast<Eigen::Index>(k)];
+    mean /= static_cast<double>(unknowns_);
+    for (std::size_t k = 0; k < rows; ++k)
+      if (!particles.free_surface[particle_of_[k]]) rhs_[static_cast<Eigen::Index>(k)] -= mean;
+  }
+  const auto report = solver_.solve(matrix_, rhs_, p, params);
 
   for_each_index(particles.size(), [&](std::size_t i) {
-    if (unknown_of_[i] >= 0) particles.pressure[i] = p[unknown_of_[i]];
+    if (is_unknown(particles, i)) particles.pressure[i] = p[unknown_of_[i]];
   });
   for_each_index(particles.size(), [&](std::size_t i) {
     const auto s = static_cast<std::size_t>(particles.pressure_source[i]);
     if (s != i)
       particles.pressure[i] =
-          (unknown_of_[s] >= 0 ? particles.pressure[s] : 0.0) + problem.pressure_offset[i];
-    else if (unknown_of_[i] < 0)
+          (is_unknown(particles, s) ? particles.pressure[s] : 0.0) + problem.pressure_offset[i];
+    else if (!is_unknown(particles, i))
       particles.pressure[i] = 0.0;
   });
   return report;

@@ -54,13 +54,18 @@ class PressurePoisson {
   /// Which particles carry a pressure unknown: fluid, rigid members and first-layer walls that
   /// are not on the free surface.
   static bool is_unknown(const Particles<D>& p, std::size_t i);
+  /// Which particles have a row: the same without the free-surface test. A free-surface
+  /// particle's row is its own, P = 0, so that the system's size stays the same from step to
+  /// step (a kept multigrid hierarchy needs that, amg_solver.hpp) and its solution is the one
+  /// of the unknowns alone.
+  static bool has_row(const Particles<D>& p, std::size_t i);
 
   /// Assembles and solves; writes the pressure of every particle (surface 0, dummies copied).
   /// The previous pressures are the initial guess.
   linalg::SolveReport solve(const PressureProblem<D>& problem, const MpsOperators<D>& ops,
                             const linalg::SparseSolverParams& params, Particles<D>& particles);
 
-  std::size_t unknowns() const { return static_cast<std::size_t>(matrix_.rows()); }
+  std::size_t unknowns() const { return unknowns_; }
   std::size_t nonzeros() const { return static_cast<std::size_t>(matrix_.nonZeros()); }
 
  private:
@@ -68,9 +73,11 @@ class PressurePoisson {
                 const Particles<D>& particles);
 
   std::vector<int> unknown_of_;           // particle -> row, -1 for none
+  std::size_t unknowns_ = 0;              // rows that are not free-surface rows
   std::vector<std::size_t> particle_of_;  // row -> particle
   linalg::SparseMatrix matrix_;
   linalg::Vector rhs_;
+  linalg::SparseSolver solver_;
 };
 
 }  // namespace freshflow

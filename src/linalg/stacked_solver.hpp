@@ -1,0 +1,29 @@
+#pragma once
+// One Krylov solve for several right-hand sides that share a matrix: A X = B with X, B of m
+// columns is solved as the stacked system (A (x) I_m) x = b, x holding the columns interleaved
+// (x[k m + c] = X(k, c)). Each iteration reads A once for all m columns, in parallel over rows
+// (core/parallel.hpp), where m separate solves read it m times. The I-MPS viscosity (3.8) is
+// this system with one column a velocity component.
+//
+// The stopping test is on the whole stacked residual, |B - A X|_F / |B|_F <= tolerance: a
+// component with a small right side (the radial velocity of a pipe) is then solved to the same
+// absolute accuracy as the others, not to the same relative one. Eigen's ConjugateGradient
+// runs on a matrix-free operator (Eigen's "matrix-free solvers" interface) with a Jacobi
+// preconditioner, so A must be symmetric positive definite. Not BiCGSTAB: on the stacked
+// system of the viscous dam break's implicit ghosts it broke down where each column alone
+// converges (implicit_viscosity.cpp); nor AMG (hypre solves one right side at a time).
+
+#include "linalg/sparse_solver.hpp"
+
+namespace freshflow::linalg {
+
+/// Columns of unknowns, one row per unknown: row-major, so a row's m values are adjacent.
+using ColumnBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Solves A X = B. On entry X is the initial guess (used when params.warm_start and of B's
+/// shape, else zeroed). params.method must be cg and the preconditioner Jacobi or none
+/// (std::invalid_argument otherwise).
+SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlock& x,
+                          const SparseSolverParams& params);
+
+}  // namespace freshflow::linalg
