@@ -78,21 +78,29 @@ std::optional<std::size_t> NeighborSearch<D>::build(
   for (std::size_t i = 0; i < n; ++i)
     cell_particles_[fill[cell[i]]++] = static_cast<std::int32_t>(i);
 
-  // Two passes, count then fill, so the list is the same for every thread count.
+  // One pass over fixed blocks of particles, each into its own list, then the blocks are
+  // joined in order: the list is the same for every thread count (the blocks do not depend on
+  // it) and each distance is computed once.
+  constexpr std::size_t block_size = 256;
+  const std::size_t blocks = (n + block_size - 1) / block_size;
+  block_lists_.resize(blocks);
   offset_.assign(n + 1, 0);
-  for_each_index(n, [&](std::size_t i) {
-    if (!needs_neighbors[i]) return;
-    std::int64_t count = 0;
-    visit_candidates(positions, i, [&](std::size_t) { ++count; });
-    offset_[i + 1] = count;
+  for_each_index(blocks, [&](std::size_t b) {
+    auto& list = block_lists_[b];
+    list.clear();
+    for (std::size_t i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
+      const std::size_t before = list.size();
+      if (needs_neighbors[i])
+        visit_candidates(positions, i,
+                         [&](std::size_t j) { list.push_back(static_cast<std::int32_t>(j)); });
+      offset_[i + 1] = static_cast<std::int64_t>(list.size() - before);
+    }
   });
   std::partial_sum(offset_.begin(), offset_.end(), offset_.begin());
   index_.resize(static_cast<std::size_t>(offset_[n]));
-  for_each_index(n, [&](std::size_t i) {
-    if (!needs_neighbors[i]) return;
-    auto out = offset_[i];
-    visit_candidates(positions, i,
-                     [&](std::size_t j) { index_[out++] = static_cast<std::int32_t>(j); });
+  for_each_index(blocks, [&](std::size_t b) {
+    std::copy(block_lists_[b].begin(), block_lists_[b].end(),
+              index_.begin() + offset_[b * block_size]);
   });
   return std::nullopt;
 }

@@ -64,6 +64,7 @@ class NeighborSearch {
   std::vector<std::int32_t> cell_particles_;  // particle indices sorted by cell
   std::vector<std::int64_t> offset_;
   std::vector<std::int32_t> index_;
+  std::vector<std::vector<std::int32_t>> block_lists_;  // build's scratch, kept for its capacity
 };
 
 /// The order that sorts particles by cell (stable, so ties keep their order).

@@ -90,17 +90,22 @@ class HypreVector {
   HYPRE_ParVector par_ = nullptr;
 };
 
-/// BoomerAMG as a one-V-cycle preconditioner, with the settings of amg_solver.hpp.
+/// BoomerAMG as a one-V-cycle preconditioner, with the settings of amg_solver.hpp: the setup
+/// for one solve (aggressive coarsening on the first level, cheap to build) or for a hierarchy
+/// kept over several (none: 8x the setup, 2/3 of the iterations), the smoother symmetric for
+/// conjugate gradients and forward Gauss-Seidel for BiCGSTAB (half the sweeps' cost, the same
+/// iterations on the pipe's pressure systems: docs/performance.md).
 class BoomerAmg {
  public:
-  explicit BoomerAmg(double average_row_entries) {
+  BoomerAmg(double average_row_entries, bool kept, bool symmetric) {
     HYPRE_BoomerAMGCreate(&amg_);
     HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
     HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
     HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
+    HYPRE_BoomerAMGSetAggNumLevels(amg_, kept ? 0 : 1);
     HYPRE_BoomerAMGSetStrongThreshold(amg_, average_row_entries > 100.0 ? 0.5 : 0.25);
-    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // hybrid symmetric Gauss-Seidel
+    // hybrid symmetric Gauss-Seidel (6) or hybrid forward Gauss-Seidel (3), one sweep each way
+    HYPRE_BoomerAMGSetRelaxType(amg_, symmetric ? 6 : 3);
     HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
     HYPRE_BoomerAMGSetMaxIter(amg_, 1);
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
@@ -121,7 +126,8 @@ class BoomerAmg {
 /// BoomerAMGSolve takes the matrix it is given as its finest level, so the smoother and the
 /// residuals always see the current matrix; only the coarse levels are the old ones.
 struct AmgSolver::Hierarchy {
-  explicit Hierarchy(double average_row_entries) : amg(average_row_entries) {}
+  Hierarchy(double average_row_entries, bool kept, bool symmetric)
+      : amg(average_row_entries, kept, symmetric) {}
   BoomerAmg amg;
   Eigen::Index rows = 0;
   int age = 0;  // solves since the setup
@@ -163,8 +169,9 @@ SolveReport AmgSolver::solve_once(const SparseMatrix& a, const Vector& b, Vector
   const HypreVector solution(x);
   if (fresh_setup) {
     hierarchy_.reset();
-    hierarchy_ = std::make_unique<Hierarchy>(static_cast<double>(a.nonZeros()) /
-                                             static_cast<double>(a.rows()));
+    hierarchy_ = std::make_unique<Hierarchy>(
+        static_cast<double>(a.nonZeros()) / static_cast<double>(a.rows()),
+        params.amg_setup_interval > 1, params.method == KrylovMethod::ConjugateGradient);
     HYPRE_BoomerAMGSetup(hierarchy_->amg.get(), matrix.get(), rhs.get(), solution.get());
     hierarchy_->rows = a.rows();
     ++setups_;

@@ -11,11 +11,12 @@
 // up anew for each solve unless `solver.*.amg_setup_interval` > 1 keeps one for that many
 // solves of the same size (AmgSolver): its coarse levels are then an earlier step's, a
 // preconditioner of the new matrix that is a little weaker and costs no setup. Settings (hypre's
-// guidance for 2D/3D diffusion problems, chosen for setup cost because the setup is paid every
-// step):
+// guidance for 2D/3D diffusion problems):
 //   HMIS coarsening, extended+i interpolation with at most 4 entries a row, strength threshold
-//   0.25 (2D-like) or 0.5 (dense 3D stencils), aggressive coarsening on the first level,
-//   one sweep of hybrid symmetric Gauss-Seidel down and up, one V-cycle per application.
+//   0.25 (2D-like) or 0.5 (dense 3D stencils); aggressive coarsening on the first level when
+//   the hierarchy serves one solve (its setup is paid every step), none when it is kept (a
+//   setup 8x dearer for 2/3 of the iterations); one sweep of hybrid Gauss-Seidel down and up,
+//   symmetric for conjugate gradients, forward for BiCGSTAB; one V-cycle per application.
 // hypre is built with MPI in Debian: the program runs as a single process (a singleton MPI
 // world), initialised on the first solve and finalised at exit.
 

@@ -62,8 +62,14 @@ double MpsOperators<D>::max_radius() const {
 template <int D>
 double MpsOperators<D>::number_density(std::size_t i, const std::vector<Vec<D>>& x,
                                        Neighbors nbrs) const {
+  // The lists reach the Laplacian's radius (about 4x the pairs in 2D): the square root only
+  // for the pairs inside this kernel's.
+  const double re2 = kernel_.re * kernel_.re;
   double n = 0.0;
-  for (auto j : nbrs) n += kernel_.weight((x[j] - x[i]).norm());
+  for (auto j : nbrs) {
+    const double r2 = (x[j] - x[i]).squaredNorm();
+    if (r2 < re2) n += kernel_.weight(std::sqrt(r2));
+  }
   return n;
 }
 
