@@ -10,18 +10,31 @@ namespace freshflow {
 
 template <int D>
 NeighborSearch<D>::NeighborSearch(const Box<D>& domain, double radius)
-    : domain_(domain), radius_(radius) {
+    : domain_(domain), radius_(radius), cell_size_(radius / kCellsPerRadius) {
   for (int a = 0; a < D; ++a)
-    cells_[a] = std::max(1, static_cast<int>(std::ceil((domain.hi[a] - domain.lo[a]) / radius)));
+    cells_[a] =
+        std::max(1, static_cast<int>(std::ceil((domain.hi[a] - domain.lo[a]) / cell_size_)));
 }
 
 template <int D>
 std::size_t NeighborSearch<D>::cell_of(const Vec<D>& x) const {
   std::size_t linear = 0;
   for (int a = D - 1; a >= 0; --a) {
-    int c = static_cast<int>(std::floor((x[a] - domain_.lo[a]) / radius_));
+    int c = static_cast<int>(std::floor((x[a] - domain_.lo[a]) / cell_size_));
     c = std::clamp(c, 0, cells_[a] - 1);
     linear = linear * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(c);
+  }
+  return linear;
+}
+
+template <int D>
+std::size_t NeighborSearch<D>::sort_key(const Vec<D>& x) const {
+  std::size_t linear = 0;
+  for (int a = D - 1; a >= 0; --a) {
+    const int cells = (cells_[a] + kCellsPerRadius - 1) / kCellsPerRadius;
+    int c = static_cast<int>(std::floor((x[a] - domain_.lo[a]) / radius_));
+    c = std::clamp(c, 0, cells - 1);
+    linear = linear * static_cast<std::size_t>(cells) + static_cast<std::size_t>(c);
   }
   return linear;
 }
@@ -33,13 +46,13 @@ void NeighborSearch<D>::visit_candidates(const std::vector<Vec<D>>& positions, s
   const Vec<D>& xi = positions[i];
   IVec<D> c;
   for (int a = 0; a < D; ++a)
-    c[a] = std::clamp(static_cast<int>(std::floor((xi[a] - domain_.lo[a]) / radius_)), 0,
+    c[a] = std::clamp(static_cast<int>(std::floor((xi[a] - domain_.lo[a]) / cell_size_)), 0,
                       cells_[a] - 1);
   const double r2 = radius_ * radius_;
   IVec<D> lo, hi;
   for (int a = 0; a < D; ++a) {
-    lo[a] = std::max(c[a] - 1, 0);
-    hi[a] = std::min(c[a] + 1, cells_[a] - 1);
+    lo[a] = std::max(c[a] - kCellsPerRadius, 0);
+    hi[a] = std::min(c[a] + kCellsPerRadius, cells_[a] - 1);
   }
   IVec<D> k = lo;
   while (true) {
@@ -111,7 +124,7 @@ std::vector<std::size_t> cell_order(const NeighborSearch<D>& search,
   std::vector<std::size_t> order(positions.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return search.cell_of(positions[a]) < search.cell_of(positions[b]);
+    return search.sort_key(positions[a]) < search.sort_key(positions[b]);
   });
   return order;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Cell-linked neighbour search (SPEC.md section 1), shared by I-MPS and WCSPH.
 //
-// The domain box is fixed when the case is built; cells are one search radius wide, so the
-// neighbours of a particle lie in the 3^d cells around its own. The list is compressed
+// The domain box is fixed when the case is built; cells are half a search radius wide, so the
+// neighbours of a particle lie in the 5^d cells around its own: (5/2)^d radii^d of candidates
+// instead of the 3^d of radius-wide cells (in 2D 105 instead of 151 for 53 neighbours at the
+// 4.1 l0 Laplacian). The list is compressed
 // (CSR): neighbours of i are index[offset[i] .. offset[i+1]), in cell order, independent of the
 // thread count. Particles that need no neighbours (dummy walls) get empty lists.
 
@@ -52,13 +54,17 @@ class NeighborSearch {
 
   /// The cell of a position, as one linear index; used to sort particles for memory locality.
   std::size_t cell_of(const Vec<D>& x) const;
+  /// The order particles are sorted in once, for memory locality: blocks one radius wide.
+  std::size_t sort_key(const Vec<D>& x) const;
 
  private:
   template <class Visit>
   void visit_candidates(const std::vector<Vec<D>>& positions, std::size_t i, Visit&& visit) const;
 
+  static constexpr int kCellsPerRadius = 2;
   Box<D> domain_{};
   double radius_ = 0.0;
+  double cell_size_ = 0.0;
   IVec<D> cells_ = IVec<D>::Zero();
   std::vector<std::int32_t> cell_start_;      // CSR over cells of the sorted particles
   std::vector<std::int32_t> cell_particles_;  // particle indices sorted by cell

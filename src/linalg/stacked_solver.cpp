@@ -1,172 +1,154 @@
 #include "linalg/stacked_solver.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
-#include <type_traits>
+#include <vector>
 
 #include "core/parallel.hpp"
 
 namespace freshflow::linalg {
-class StackedOperator;
+namespace {
+
+/// Rows of A in fixed blocks: the unit of the parallel loops and of the partial sums, so that a
+/// sum is added up in the same order whatever the thread count.
+constexpr std::size_t kBlockRows = 512;
+
+/// The sum of per-block partial sums, in block order.
+double ordered_sum(const std::vector<double>& partial) {
+  double sum = 0.0;
+  for (double s : partial) sum += s;
+  return sum;
 }
 
-namespace Eigen::internal {
-template <>
-struct traits<freshflow::linalg::StackedOperator>
-    : public traits<Eigen::SparseMatrix<double, Eigen::RowMajor, int>> {};
-}  // namespace Eigen::internal
-
-namespace freshflow::linalg {
-
-/// A (x) I_m on interleaved columns, without forming it: y[k m + c] = sum_j A_kj x[j m + c].
-class StackedOperator : public Eigen::EigenBase<StackedOperator> {
+/// The stacked system's pieces on interleaved storage (x[k m + c] = X(k, c)).
+template <int M>
+class Stacked {
  public:
-  using Scalar = double;
-  using RealScalar = double;
-  using StorageIndex = int;
-  enum {
-    ColsAtCompileTime = Eigen::Dynamic,
-    MaxColsAtCompileTime = Eigen::Dynamic,
-    IsRowMajor = false
-  };
+  Stacked(const SparseMatrix& a, std::size_t rows)
+      : a_(a), rows_(rows), blocks_((rows + kBlockRows - 1) / kBlockRows), partial_(blocks_) {}
 
-  StackedOperator(const SparseMatrix& a, Eigen::Index columns) : a_(a), m_(columns) {}
-  Eigen::Index rows() const { return a_.rows() * m_; }
-  Eigen::Index cols() const { return a_.cols() * m_; }
+  std::size_t blocks() const { return blocks_; }
+  std::size_t first(std::size_t b) const { return b * kBlockRows; }
+  std::size_t last(std::size_t b) const { return std::min(rows_, (b + 1) * kBlockRows); }
 
-  template <class Rhs>
-  Eigen::Product<StackedOperator, Rhs, Eigen::AliasFreeProduct> operator*(
-      const Eigen::MatrixBase<Rhs>& x) const {
-    return Eigen::Product<StackedOperator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
-  }
-
-  /// y += alpha (A (x) I_m) x, rows in parallel (each row writes only its own m entries).
-  void add_product(double alpha, const double* x, double* y) const {
-    switch (m_) {
-      case 1:
-        return add_product_fixed<1>(alpha, x, y);
-      case 2:
-        return add_product_fixed<2>(alpha, x, y);
-      case 3:
-        return add_product_fixed<3>(alpha, x, y);
-      default:
-        throw std::logic_error("solve_stacked: 1 to 3 columns");
-    }
-  }
-
-  /// The diagonal of A (x) I_m.
-  Vector diagonal() const {
-    const Vector d = a_.diagonal();
-    Vector out(rows());
-    for (Eigen::Index k = 0; k < d.size(); ++k) out.segment(k * m_, m_).setConstant(d[k]);
-    return out;
-  }
-
- private:
-  template <int M>
-  void add_product_fixed(double alpha, const double* x, double* y) const {
+  /// q = (A (x) I) p for the rows of block b; returns the block's share of p . q. Four partial
+  /// sums a row: one running sum would wait on each multiply-add's latency (a row has 50-60
+  /// entries at the 4.1 l0 Laplacian).
+  double product_block(std::size_t b, const double* p, double* q) const {
     const int* outer = a_.outerIndexPtr();
     const int* inner = a_.innerIndexPtr();
     const double* value = a_.valuePtr();
-    // Four partial sums a row: one running sum waits on each multiply-add's latency (a row
-    // has 50-60 entries at the 4.1 l0 Laplacian), four keep the unit busy. The order of the
-    // additions is fixed by the row, so the result does not depend on the thread count.
-    constexpr int lanes = 4;
-    for_each_index(static_cast<std::size_t>(a_.rows()), [&](std::size_t k) {
-      double sum[lanes][M] = {};
+    double pq = 0.0;
+    for (std::size_t k = first(b); k < last(b); ++k) {
+      double sum[4][M] = {};
       int e = outer[k];
-      for (; e + lanes <= outer[k + 1]; e += lanes)
-        for (int l = 0; l < lanes; ++l) {
-          const double* xj = x + static_cast<std::ptrdiff_t>(inner[e + l]) * M;
-          for (int c = 0; c < M; ++c) sum[l][c] += value[e + l] * xj[c];
+      for (; e + 4 <= outer[k + 1]; e += 4)
+        for (int l = 0; l < 4; ++l) {
+          const double* pj = p + static_cast<std::ptrdiff_t>(inner[e + l]) * M;
+          for (int c = 0; c < M; ++c) sum[l][c] += value[e + l] * pj[c];
         }
       for (; e < outer[k + 1]; ++e) {
-        const double* xj = x + static_cast<std::ptrdiff_t>(inner[e]) * M;
-        for (int c = 0; c < M; ++c) sum[0][c] += value[e] * xj[c];
+        const double* pj = p + static_cast<std::ptrdiff_t>(inner[e]) * M;
+        for (int c = 0; c < M; ++c) sum[0][c] += value[e] * pj[c];
       }
-      for (int c = 0; c < M; ++c)
-        y[k * M + c] += alpha * ((sum[0][c] + sum[1][c]) + (sum[2][c] + sum[3][c]));
-    });
-  }
-
-  const SparseMatrix& a_;
-  Eigen::Index m_;
-};
-
-}  // namespace freshflow::linalg
-
-namespace Eigen::internal {
-
-template <class Rhs>
-struct generic_product_impl<freshflow::linalg::StackedOperator, Rhs, SparseShape, DenseShape,
-                            GemvProduct>
-    : generic_product_impl_base<freshflow::linalg::StackedOperator, Rhs,
-                                generic_product_impl<freshflow::linalg::StackedOperator, Rhs>> {
-  template <class Dest>
-  static void scaleAndAddTo(Dest& dst, const freshflow::linalg::StackedOperator& lhs,
-                            const Rhs& rhs, const double& alpha) {
-    const Eigen::Ref<const freshflow::linalg::Vector> x(rhs);  // contiguous, copied if not
-    lhs.add_product(alpha, x.data(), dst.data());
-  }
-};
-
-}  // namespace Eigen::internal
-
-namespace freshflow::linalg {
-
-namespace {
-
-/// Jacobi on the stacked operator, in the shape Eigen's iterative solvers ask of a
-/// preconditioner.
-class StackedJacobi {
- public:
-  using StorageIndex = int;
-  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
-  StackedJacobi() = default;
-  template <class M>
-  explicit StackedJacobi(const M& op) {
-    compute(op);
-  }
-  template <class M>
-  StackedJacobi& analyzePattern(const M&) {
-    return *this;
-  }
-  template <class M>
-  StackedJacobi& factorize(const M& op) {
-    return compute(op);
-  }
-  template <class M>
-  StackedJacobi& compute(const M& op) {
-    if constexpr (std::is_same_v<M, StackedOperator>) {
-      inverse_ = op.diagonal();
-      ok_ = (inverse_.array() != 0.0).all();
-      inverse_ = inverse_.cwiseInverse();
+      for (int c = 0; c < M; ++c) {
+        q[k * M + c] = (sum[0][c] + sum[1][c]) + (sum[2][c] + sum[3][c]);
+        pq += p[k * M + c] * q[k * M + c];
+      }
     }
-    return *this;
+    return pq;
   }
-  template <class Rhs>
-  Vector solve(const Eigen::MatrixBase<Rhs>& b) const {
-    return inverse_.cwiseProduct(b);
+
+  /// Runs body(b) for every block in parallel and adds up what the blocks return, in order.
+  template <class Body>
+  double reduce(Body&& body) {
+    for_each_index(blocks_, [&](std::size_t b) { partial_[b] = body(b); });
+    return ordered_sum(partial_);
   }
-  Eigen::ComputationInfo info() const { return ok_ ? Eigen::Success : Eigen::NumericalIssue; }
 
  private:
-  Vector inverse_;
-  bool ok_ = false;
+  const SparseMatrix& a_;
+  std::size_t rows_;
+  std::size_t blocks_;
+  std::vector<double> partial_;
 };
 
-template <class Solver>
-SolveReport run(Solver& solver, const StackedOperator& op, const Vector& b, Vector& x,
-                const SparseSolverParams& params) {
-  solver.setTolerance(params.tolerance);
-  solver.setMaxIterations(params.max_iterations);
-  solver.compute(op);
+/// Preconditioned conjugate gradients (Hestenes & Stiefel 1952) with Jacobi (or none) on the
+/// stacked system, each iteration three parallel passes: q = A p with p . q; x, r and r . z
+/// with |r|^2; p = z + beta p.
+template <int M>
+SolveReport conjugate_gradients(const SparseMatrix& a, const ColumnBlock& b_block,
+                                ColumnBlock& x_block, const SparseSolverParams& params) {
+  const auto rows = static_cast<std::size_t>(a.rows());
+  const std::size_t n = rows * M;
+  Stacked<M> s(a, rows);
+  const double* b = b_block.data();
+  double* x = x_block.data();
+  std::vector<double> inverse(n, 1.0), r(n), p(n), q(n);
+  if (params.preconditioner == Preconditioner::Jacobi) {
+    const Vector d = a.diagonal();
+    for (std::size_t k = 0; k < rows; ++k) {
+      if (d[static_cast<Eigen::Index>(k)] == 0.0) return {};  // no Jacobi without a diagonal
+      for (int c = 0; c < M; ++c) inverse[k * M + c] = 1.0 / d[static_cast<Eigen::Index>(k)];
+    }
+  }
+  const double b_norm2 = s.reduce([&](std::size_t blk) {
+    double sum = 0.0;
+    for (std::size_t i = s.first(blk) * M; i < s.last(blk) * M; ++i) sum += b[i] * b[i];
+    return sum;
+  });
+  const double limit2 = params.tolerance * params.tolerance * b_norm2;
+
+  // r = b - A x, p = z = M^-1 r
+  s.reduce([&](std::size_t blk) { return s.product_block(blk, x, q.data()); });
+  double r2 = s.reduce([&](std::size_t blk) {
+    double sum = 0.0;
+    for (std::size_t i = s.first(blk) * M; i < s.last(blk) * M; ++i) {
+      r[i] = b[i] - q[i];
+      p[i] = inverse[i] * r[i];
+      sum += r[i] * r[i];
+    }
+    return sum;
+  });
+  double rz = s.reduce([&](std::size_t blk) {
+    double sum = 0.0;
+    for (std::size_t i = s.first(blk) * M; i < s.last(blk) * M; ++i) sum += r[i] * p[i];
+    return sum;
+  });
+
   SolveReport report;
-  if (solver.info() != Eigen::Success) return report;
-  x = solver.solveWithGuess(b, x);
-  report.iterations = static_cast<int>(solver.iterations());
-  report.relative_residual = solver.error();
-  report.converged = solver.info() == Eigen::Success && x.allFinite();
+  std::vector<double> partial_rz(s.blocks());
+  int k = 0;
+  while (r2 > limit2 && k < params.max_iterations) {
+    const double pq =
+        s.reduce([&](std::size_t blk) { return s.product_block(blk, p.data(), q.data()); });
+    const double alpha = rz / pq;
+    if (!std::isfinite(alpha)) break;
+    r2 = s.reduce([&](std::size_t blk) {
+      double sum = 0.0, sum_rz = 0.0;
+      for (std::size_t i = s.first(blk) * M; i < s.last(blk) * M; ++i) {
+        x[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+        sum += r[i] * r[i];
+        sum_rz += r[i] * inverse[i] * r[i];
+      }
+      partial_rz[blk] = sum_rz;
+      return sum;
+    });
+    const double rz_next = ordered_sum(partial_rz);
+    ++k;
+    if (r2 <= limit2) break;
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for_each_index(s.blocks(), [&](std::size_t blk) {
+      for (std::size_t i = s.first(blk) * M; i < s.last(blk) * M; ++i)
+        p[i] = inverse[i] * r[i] + beta * p[i];
+    });
+  }
+  report.iterations = k;
+  report.relative_residual = b_norm2 > 0.0 ? std::sqrt(r2 / b_norm2) : 0.0;
+  report.converged = std::isfinite(r2) && r2 <= limit2 && x_block.allFinite();
   return report;
 }
 
@@ -184,21 +166,16 @@ SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlo
     x.setZero();
     return {0, 0.0, true};
   }
-  const StackedOperator op(a, b.cols());
-  const Vector rhs = Eigen::Map<const Vector>(b.data(), b.size());
-  Vector guess = Eigen::Map<const Vector>(x.data(), x.size());
-  SolveReport report;
-  if (params.preconditioner == Preconditioner::Jacobi) {
-    Eigen::ConjugateGradient<StackedOperator, Eigen::Lower | Eigen::Upper, StackedJacobi> s;
-    report = run(s, op, rhs, guess, params);
-  } else {
-    Eigen::ConjugateGradient<StackedOperator, Eigen::Lower | Eigen::Upper,
-                             Eigen::IdentityPreconditioner>
-        s;
-    report = run(s, op, rhs, guess, params);
+  switch (b.cols()) {
+    case 1:
+      return conjugate_gradients<1>(a, b, x, params);
+    case 2:
+      return conjugate_gradients<2>(a, b, x, params);
+    case 3:
+      return conjugate_gradients<3>(a, b, x, params);
+    default:
+      throw std::invalid_argument("solve_stacked: 1 to 3 columns");
   }
-  Eigen::Map<Vector>(x.data(), x.size()) = guess;
-  return report;
 }
 
 }  // namespace freshflow::linalg

@@ -7,10 +7,15 @@
 //
 // The stopping test is on the whole stacked residual, |B - A X|_F / |B|_F <= tolerance: a
 // component with a small right side (the radial velocity of a pipe) is then solved to the same
-// absolute accuracy as the others, not to the same relative one. Eigen's ConjugateGradient
-// runs on a matrix-free operator (Eigen's "matrix-free solvers" interface) with a Jacobi
-// preconditioner, so A must be symmetric positive definite. Not BiCGSTAB: on the stacked
-// system of the viscous dam break's implicit ghosts it broke down where each column alone
+// absolute accuracy as the others, not to the same relative one.
+//
+// The method is preconditioned conjugate gradients with Jacobi, so A must be symmetric positive
+// definite. It is written here, not taken from Eigen, because Eigen's ConjugateGradient does its
+// vector updates and dot products on one thread: on the pipe's viscosity system (7500 rows x 2,
+// 53 entries a row) they were a third of an iteration next to the parallel product. Here every
+// pass is split over fixed blocks of rows and the partial sums are added in block order, so
+// the result is the same for any thread count. Not BiCGSTAB: Eigen's, run on the stacked
+// system of the viscous dam break's implicit ghosts, broke down where each column alone
 // converges (implicit_viscosity.cpp); nor AMG (hypre solves one right side at a time).
 
 #include "linalg/sparse_solver.hpp"

@@ -207,29 +207,32 @@ TEST(Checkpoint, ResumeNeedsARunDirectory) {
 }
 
 TEST(Checkpoint, UnstableRunKeepsLastGoodCheckpoint) {
-  // The same coarse column run on to 1 s with the pressure solve capped at 36 iterations: it
-  // takes 33-35 a step up to 0.5 s and more once the column sloshes (water is not quite at rest
-  // in this I-MPS, docs/imps.md), so the run fails with exit 3 some steps later; summary.json
-  // says why, and the last checkpoint before the failing step is still there.
+  // The same coarse column run on to 1 s, checkpoints every 0.02 s (10 steps), with the
+  // pressure solve capped at 34 iterations: it takes 33-34 a step at first and more once the
+  // column sloshes (water is not quite at rest in this I-MPS, docs/imps.md; left alone it
+  // goes unstable near 0.6 s, a step that moves with round-off), so the run fails with exit 3
+  // some tens of steps in. summary.json says why, and the last checkpoint before the failing
+  // step is still there, whichever step it was.
   ScratchDir scratch("ckpt_unstable");
   const auto run = scratch / "unstable";
-  const auto r = testing::run_freshflow("run " + case_path(scratch) + kCaseArgs +
-                                            " --set run.end_time=1.0"
-                                            " --set solver.pressure.max_iterations=36 --out " +
-                                            run.string(),
-                                        scratch);
+  const auto r = testing::run_freshflow(
+      "run " + case_path(scratch) +
+          " --set run.end_time=1.0 --set run.checkpoint_interval=0.02 --threads 1"
+          " --set solver.pressure.max_iterations=34 --out " +
+          run.string(),
+      scratch);
   ASSERT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(testing::read_json(run / "summary.json")["status"], "failed");
   const auto at = r.err.find("in step ");
   ASSERT_NE(at, std::string::npos) << r.err;
   const long failed_step = std::stol(r.err.substr(at + 8));
+  ASSERT_GT(failed_step, 10) << "failed before the first checkpoint: " << r.err;
   const auto kept = checkpoint_files(run);
   ASSERT_FALSE(kept.empty());
   const auto last = read_checkpoint(kept.back());
-  EXPECT_GE(last.solver.step, 250) << "the failure came before 0.5 s: " << r.err;
   EXPECT_LT(last.solver.step, failed_step);
-  EXPECT_GE(last.solver.step, failed_step - 50);  // checkpoints every 0.1 s = 50 steps
-  EXPECT_EQ(last.solver.step % 50, 0);
+  EXPECT_GE(last.solver.step, failed_step - 10);
+  EXPECT_EQ(last.solver.step % 10, 0);
   EXPECT_NE(r.err.find("--resume " + run.string()), std::string::npos) << r.err;
 }
 
