@@ -3,12 +3,13 @@
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 
 #include <cmath>
 #include <memory>
-#include <numeric>
-#include <vector>
+#include <stdexcept>
+#include <string>
 
 namespace freshflow::linalg {
 namespace {
@@ -38,56 +39,82 @@ class HypreRuntime {
   bool owns_mpi_ = false;
 };
 
-/// A hypre IJ (CSR) matrix copied from Eigen's row-major one; destroyed with the object.
+/// A hypre ParCSR matrix filled directly from Eigen's row-major one (a single process: all of
+/// it is the "diagonal block"). hypre's smoothers read a row's first entry as its diagonal, so
+/// each row is copied with the diagonal moved to the front; rows keep their other entries in
+/// order. Building it directly, not through hypre's IJ interface, saves that interface's
+/// hashing and assembly (2.8 ms of a 12 ms pressure solve at 2 mm: docs/performance.md).
 class HypreMatrix {
  public:
   explicit HypreMatrix(const SparseMatrix& a) {
+    if (!a.isCompressed()) throw std::invalid_argument("multigrid: the matrix is not compressed");
     const auto n = static_cast<HYPRE_BigInt>(a.rows());
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij_);
-    HYPRE_IJMatrixSetObjectType(ij_, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(n));
-    std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n));
-    std::iota(rows.begin(), rows.end(), HYPRE_BigInt{0});
+    HYPRE_BigInt starts[2] = {0, n};
+    const auto nnz = static_cast<HYPRE_Int>(a.nonZeros());
+    parcsr_ = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0, nnz, 0);
+    hypre_ParCSRMatrixInitialize(parcsr_);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(parcsr_);
+    HYPRE_Int* row_start = hypre_CSRMatrixI(diag);
+    HYPRE_Int* column = hypre_CSRMatrixJ(diag);
+    HYPRE_Complex* value = hypre_CSRMatrixData(diag);
     const int* outer = a.outerIndexPtr();
-    for (std::size_t i = 0; i < sizes.size(); ++i) sizes[i] = outer[i + 1] - outer[i];
-    HYPRE_IJMatrixSetRowSizes(ij_, sizes.data());
-    HYPRE_IJMatrixInitialize(ij_);
-    HYPRE_IJMatrixSetValues(ij_, static_cast<HYPRE_Int>(n), sizes.data(), rows.data(),
-                            a.innerIndexPtr(), a.valuePtr());
-    HYPRE_IJMatrixAssemble(ij_);
-    HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
+    const int* inner = a.innerIndexPtr();
+    const double* data = a.valuePtr();
+    row_start[0] = 0;
+    for (HYPRE_Int row = 0; row < static_cast<HYPRE_Int>(n); ++row) {
+      const int begin = outer[row];
+      const int end = outer[row + 1];
+      row_start[row + 1] = end;
+      int next = begin + 1;  // where the next off-diagonal entry goes
+      bool has_diagonal = false;
+      for (int k = begin; k < end; ++k) {
+        if (inner[k] == row && !has_diagonal) {
+          column[begin] = inner[k];
+          value[begin] = data[k];
+          has_diagonal = true;
+        } else if (next < end) {
+          column[next] = inner[k];
+          value[next] = data[k];
+          ++next;
+        }
+      }
+      if (!has_diagonal) {
+        hypre_ParCSRMatrixDestroy(parcsr_);
+        throw std::invalid_argument("multigrid: row " + std::to_string(row) +
+                                    " of the matrix has no diagonal entry");
+      }
+    }
+    hypre_ParCSRMatrixSetNumNonzeros(parcsr_);
   }
-  ~HypreMatrix() { HYPRE_IJMatrixDestroy(ij_); }
+  ~HypreMatrix() { hypre_ParCSRMatrixDestroy(parcsr_); }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
-  HYPRE_ParCSRMatrix get() const { return parcsr_; }
+  HYPRE_ParCSRMatrix get() const { return reinterpret_cast<HYPRE_ParCSRMatrix>(parcsr_); }
 
  private:
-  HYPRE_IJMatrix ij_ = nullptr;
-  HYPRE_ParCSRMatrix parcsr_ = nullptr;
+  hypre_ParCSRMatrix* parcsr_ = nullptr;
 };
 
-/// A hypre IJ vector holding a copy of an Eigen vector.
-class HypreVector {
+/// A hypre vector that works in an Eigen vector's memory (no copy; hypre does not free it).
+/// hypre writes only to the solution vector; the right-hand side is read through it.
+class HypreVectorView {
  public:
-  explicit HypreVector(const Vector& v) : size_(static_cast<HYPRE_Int>(v.size())) {
-    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, size_ - 1, &ij_);
-    HYPRE_IJVectorSetObjectType(ij_, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(ij_);
-    HYPRE_IJVectorSetValues(ij_, size_, nullptr, v.data());  // nullptr: rows 0..size-1
-    HYPRE_IJVectorAssemble(ij_);
-    HYPRE_IJVectorGetObject(ij_, reinterpret_cast<void**>(&par_));
+  explicit HypreVectorView(const Vector& v) {
+    const auto n = static_cast<HYPRE_BigInt>(v.size());
+    HYPRE_BigInt starts[2] = {0, n};
+    par_ = hypre_ParVectorCreate(MPI_COMM_SELF, n, starts);
+    hypre_Vector* local = hypre_ParVectorLocalVector(par_);
+    hypre_VectorData(local) = const_cast<double*>(v.data());
+    hypre_SeqVectorSetDataOwner(local, 0);
+    hypre_ParVectorInitialize(par_);
   }
-  ~HypreVector() { HYPRE_IJVectorDestroy(ij_); }
-  HypreVector(const HypreVector&) = delete;
-  HypreVector& operator=(const HypreVector&) = delete;
-  HYPRE_ParVector get() const { return par_; }
-  void copy_to(Vector& v) const { HYPRE_IJVectorGetValues(ij_, size_, nullptr, v.data()); }
+  ~HypreVectorView() { hypre_ParVectorDestroy(par_); }
+  HypreVectorView(const HypreVectorView&) = delete;
+  HypreVectorView& operator=(const HypreVectorView&) = delete;
+  HYPRE_ParVector get() const { return reinterpret_cast<HYPRE_ParVector>(par_); }
 
  private:
-  HYPRE_Int size_;
-  HYPRE_IJVector ij_ = nullptr;
-  HYPRE_ParVector par_ = nullptr;
+  hypre_ParVector* par_ = nullptr;
 };
 
 /// BoomerAMG as a one-V-cycle preconditioner, with the settings of amg_solver.hpp: the setup
@@ -165,8 +192,8 @@ SolveReport AmgSolver::solve(const SparseMatrix& a, const Vector& b, Vector& x,
 SolveReport AmgSolver::solve_once(const SparseMatrix& a, const Vector& b, Vector& x,
                                   const SparseSolverParams& params, bool fresh_setup) {
   const HypreMatrix matrix(a);
-  const HypreVector rhs(b);
-  const HypreVector solution(x);
+  const HypreVectorView rhs(b);
+  const HypreVectorView solution(x);
   if (fresh_setup) {
     hierarchy_.reset();
     hierarchy_ = std::make_unique<Hierarchy>(
@@ -204,7 +231,6 @@ SolveReport AmgSolver::solve_once(const SparseMatrix& a, const Vector& b, Vector
     HYPRE_ParCSRBiCGSTABDestroy(krylov);
   }
   HYPRE_ClearAllErrors();  // non-convergence is reported below, not through hypre's flag
-  solution.copy_to(x);
   SolveReport report;
   report.iterations = static_cast<int>(iterations);
   report.relative_residual = static_cast<double>(residual);
