@@ -3,19 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace freshflow::io {
-namespace {
-
 std::string duration_text(double seconds) {
-  if (seconds < 60) return fmt::format("{:.0f} s", seconds);
-  if (seconds < 3600)
-    return fmt::format("{:.0f} min {:02.0f} s", seconds / 60, std::fmod(seconds, 60));
-  return fmt::format("{:.0f} h {:02.0f} min", seconds / 3600, std::fmod(seconds / 60, 60));
+  const long total = std::lround(std::max(seconds, 0.0));  // whole seconds, then split
+  if (total < 60) return fmt::format("{} s", total);
+  if (total < 3600) return fmt::format("{} min {:02} s", total / 60, total % 60);
+  const long minutes = std::lround(static_cast<double>(total) / 60.0);
+  return fmt::format("{} h {:02} min", minutes / 60, minutes % 60);
 }
-
-}  // namespace
 
 Progress::Progress(double end_time, bool interactive, std::FILE* out)
     : end_time_(end_time), interactive_(interactive), out_(out) {}

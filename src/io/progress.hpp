@@ -4,8 +4,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 namespace freshflow::io {
+
+/// A duration for people: "42 s", "1 min 48 s", "2 h 05 min" (rounded to the unit shown).
+std::string duration_text(double seconds);
 
 class Progress {
  public:
