@@ -16,17 +16,18 @@
 namespace freshflow {
 namespace {
 
+/// A ring of round(2 pi r / l0) particles of radius r about the z axis, at height z in 3D.
 template <int D>
-void add_ring(Particles<D>& particles, double radius, double spacing, int ring,
+void add_ring(Particles<D>& particles, double radius, double spacing, double z,
               ParticleSeed<D> seed) {
   const int count =
       std::max(3, static_cast<int>(std::lround(2.0 * std::numbers::pi * radius / spacing)));
-  const double shift = 0.0;  // rings unstaggered: radially aligned, like the square lattice of n0
-  for (int m = 0; m < count; ++m) {
-    const double angle = 2.0 * std::numbers::pi * (m + shift) / count;
+  for (int m = 0; m < count; ++m) {  // rings unstaggered: radially aligned, like n0's lattice
+    const double angle = 2.0 * std::numbers::pi * m / count;
     seed.position = Vec<D>::Zero();
     seed.position[0] = radius * std::cos(angle);
     seed.position[1] = radius * std::sin(angle);
+    if constexpr (D == 3) seed.position[2] = z;
     particles.add(seed);
   }
 }
@@ -38,8 +39,9 @@ void add_ring(Particles<D>& particles, double radius, double spacing, int ring,
 /// rheology at that shear rate, tau_rtheta = e_r . tau . e_theta.
 template <int D>
 double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsOperators<D>& ops,
-                           const NeighborSearch<D>& search, const Rheology& law) {
-  const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i));
+                           const NeighborSearch<D>& search, const Rheology& law,
+                           const std::vector<std::uint8_t>& lids) {
+  const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i), &lids);
   const Eigen::Matrix<double, D, D> rate = 0.5 * (grad + grad.transpose());
   const double mu = effective_viscosity(
       law, {shear_rate<D>(grad), p.pressure[i], p.shearing_time[i]});
@@ -61,8 +63,10 @@ class TaylorCouetteProbe final : public Probe<D> {
 
   void after_step(const StepView<D>& view) override {
     spacing_ = view.spacing;
-    if (!view.wall_reactions.empty()) wall_torque_ = -view.wall_reactions[0].torque;
-    if (view.wall_reactions.size() > 1) outer_torque_ = view.wall_reactions[1].torque;
+    // Per length of cylinder: in 3D the reactions are the whole cell's.
+    const double length = D == 3 ? params_.height : 1.0;
+    if (!view.wall_reactions.empty()) wall_torque_ = -view.wall_reactions[0].torque / length;
+    if (view.wall_reactions.size() > 1) outer_torque_ = view.wall_reactions[1].torque / length;
     const bool last = view.time >= view.end_time - 0.5 * view.time_step;
     const bool averaging = view.time >= 0.8 * view.end_time - 0.5 * view.time_step;
     if (view.step % 10 == 0 || last) {
@@ -110,13 +114,19 @@ class TaylorCouetteProbe final : public Probe<D> {
       // What the regularization (3.17) alone changes: the exact solution of the regularized
       // law, its profile's rel. L2 distance from the ideal one on the same bins, its torque,
       // and the same 1 % criterion applied to it.
+      // The run's own distance from that solution (the discretization's share of the error),
+      // relative to the regularized profile.
       if (cell_.regularization > 0.0) {
         const RegularizedCouetteTheory reg(cell_);
-        double rnum = 0.0, rden = 0.0;
-        for (double r : radius_) {
-          const double exact = theory_.velocity(r), d = reg.velocity(r) - exact;
+        double rnum = 0.0, rden = 0.0, snum = 0.0, sden = 0.0;
+        for (std::size_t k = 0; k < radius_.size(); ++k) {
+          const double r = radius_[k], regularized = reg.velocity(r);
+          const double exact = theory_.velocity(r), d = regularized - exact;
           rnum += d * d, rden += exact * exact;
+          snum += (speed_[k] - regularized) * (speed_[k] - regularized);
+          sden += regularized * regularized;
         }
+        s["velocity_profile_rel_l2_error_vs_regularized"] = sden > 0 ? std::sqrt(snum / sden) : 0.0;
         auto& t = s["theory"]["regularized"];
         t["velocity_profile_rel_l2_error"] = rden > 0 ? std::sqrt(rnum / rden) : 0.0;
         t["torque_per_length_n_m"] = reg.torque();
@@ -185,8 +195,11 @@ class TaylorCouetteProbe final : public Probe<D> {
       Box<D> box = bounding_box(p, 2.0 * spacing_);
       search_.emplace(box, ops_->kernel().re);
     }
-    std::vector<std::uint8_t> needs(p.size(), 0);
-    for (std::size_t i = 0; i < p.size(); ++i) needs[i] = p.type[i] == ParticleType::Fluid;
+    std::vector<std::uint8_t> needs(p.size(), 0), lids(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      needs[i] = p.type[i] == ParticleType::Fluid;
+      lids[i] = is_wall(p.type[i]) && p.wall_motion[i] < 0;  // 3D: the fixed lids, left out
+    }
     if (search_->build(p.position, needs)) return;  // a particle left the box: no sample
     const double margin = stress_.number_density_radius * spacing_;
     const int bins =
@@ -202,7 +215,7 @@ class TaylorCouetteProbe final : public Probe<D> {
       const bool interior =
           r > params_.inner_radius + margin && r < params_.outer_radius - margin;
       if (!interior && !averaging) continue;
-      const double t = shear_stress_torque(i, p, *ops_, *search_, stress_.rheology);
+      const double t = shear_stress_torque(i, p, *ops_, *search_, stress_.rheology, lids);
       if (interior) sum += t, ++count;
       if (averaging && k >= 0 && k < bins)
         torque_bin_r_[k] += r, torque_bin_sum_[k] += t, torque_bin_count_[k] += 1.0;
@@ -234,20 +247,39 @@ CaseParticles<D> build_taylor_couette(const TaylorCouetteParams& p, double spaci
   CaseParticles<D> out;
   const int fluid_rings =
       static_cast<int>(std::lround((p.outer_radius - p.inner_radius) / spacing));
-  ParticleSeed<D> fluid;
-  for (int k = 0; k < fluid_rings; ++k)
-    add_ring(out.particles, p.inner_radius + (k + 0.5) * spacing, spacing, k, fluid);
+  const int fluid_levels = D == 3 ? static_cast<int>(std::lround(p.height / spacing)) : 1;
+  std::vector<double> wall_radii[2];  // the inner and the outer cylinder's ring radii
   for (int k = 0; k < layers; ++k) {
-    ParticleSeed<D> wall;
-    wall.type = k == 0 ? ParticleType::Wall : ParticleType::DummyWall;
-    wall.wall_layer = k;
     const double inner = p.inner_radius - (k + 0.5) * spacing;
-    if (inner > 0.25 * spacing) {
-      wall.wall_motion = 0;
-      add_ring(out.particles, inner, spacing, -k - 1, wall);
+    if (inner > 0.25 * spacing) wall_radii[0].push_back(inner);
+    wall_radii[1].push_back(p.outer_radius + (k + 0.5) * spacing);
+  }
+  for (int level = 0; level < fluid_levels; ++level) {
+    const double z = (level + 0.5) * spacing;
+    ParticleSeed<D> fluid;
+    for (int k = 0; k < fluid_rings; ++k)
+      add_ring(out.particles, p.inner_radius + (k + 0.5) * spacing, spacing, z, fluid);
+    for (int c = 0; c < 2; ++c)
+      for (std::size_t k = 0; k < wall_radii[c].size(); ++k) {
+        ParticleSeed<D> wall;
+        wall.type = k == 0 ? ParticleType::Wall : ParticleType::DummyWall;
+        wall.wall_layer = static_cast<int>(k);
+        wall.wall_motion = c;
+        add_ring(out.particles, wall_radii[c][k], spacing, z, wall);
+      }
+  }
+  if constexpr (D == 3) {  // fixed lids below and above, across fluid and cylinder walls alike
+    std::vector<double> radii;
+    for (double r : wall_radii[0]) radii.push_back(r);
+    for (int k = 0; k < fluid_rings; ++k) radii.push_back(p.inner_radius + (k + 0.5) * spacing);
+    for (double r : wall_radii[1]) radii.push_back(r);
+    for (int k = 0; k < layers; ++k) {
+      ParticleSeed<D> lid;
+      lid.type = k == 0 ? ParticleType::Wall : ParticleType::DummyWall;
+      lid.wall_layer = k;
+      for (double z : {-(k + 0.5) * spacing, fluid_levels * spacing + (k + 0.5) * spacing})
+        for (double r : radii) add_ring(out.particles, r, spacing, z, lid);
     }
-    wall.wall_motion = 1;
-    add_ring(out.particles, p.outer_radius + (k + 0.5) * spacing, spacing, fluid_rings + k, wall);
   }
   link_dummy_walls(out.particles, spacing, layers);
   out.domain = bounding_box(out.particles, 2.0 * spacing);
@@ -255,6 +287,7 @@ CaseParticles<D> build_taylor_couette(const TaylorCouetteParams& p, double spaci
                  WallMotion<D>::rotation(Vec<D>::Zero(), p.outer_omega)};
   Vec<D> reference = Vec<D>::Zero();
   reference[0] = p.outer_radius + 0.5 * spacing;
+  if constexpr (D == 3) reference[2] = (fluid_levels / 2 + 0.5) * spacing;
   out.pressure_reference = reference;
   return out;
 }

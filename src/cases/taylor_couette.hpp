@@ -1,8 +1,12 @@
 #pragma once
 // Geometry `taylor_couette` (thesis Table 4.1): fluid between two coaxial cylinders, 2D in the
-// horizontal plane (no gravity in the plane). Particles sit on rings: fluid rings at
-// R1 + (k + 1/2) l0, wall rings at R1 - (k + 1/2) l0 and R2 + (k + 1/2) l0, each ring with
-// round(2 pi r / l0) particles, alternate rings turned by half a spacing.
+// horizontal plane (no gravity in the plane) or 3D, the cylinders' axis along z. Particles sit
+// on rings: fluid rings at R1 + (k + 1/2) l0, wall rings at R1 - (k + 1/2) l0 and
+// R2 + (k + 1/2) l0, each ring with round(2 pi r / l0) particles; in 3D the rings are stacked at
+// z = (m + 1/2) l0 over `taylor_couette.height`, between fixed lids (wall layers below 0 and
+// above the height, across the whole annulus and the cylinder walls). The lids are fixed walls,
+// so they slip by the case's `wall.slip` law: "free" makes them planes of symmetry and the
+// flow the infinite cylinders' of (4.2); no-slip lids add end effects the theory does not have.
 
 #include <memory>
 
@@ -18,6 +22,7 @@ struct TaylorCouetteParams {
   double outer_radius = 0.15;  ///< m
   double inner_omega = 1.0;    ///< rad/s, counter-clockwise
   double outer_omega = 0.0;    ///< rad/s
+  double height = 0.1;         ///< m, 3D only: the fluid's height between the lids
 };
 
 /// Motion 0 turns the inner cylinder, motion 1 the outer; the reference pressure is fixed at the

@@ -48,10 +48,11 @@ ImpsParams read_mps(CaseReader& r) {
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
   p.corrected_pressure_gradient =
       r.choice("mps.pressure_gradient", "standard", {"standard", "corrected"}) == "corrected";
-  p.viscous_stress =
-      r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric"}) == "symmetric"
-          ? ImpsParams::ViscousStress::Symmetric
-          : ImpsParams::ViscousStress::Laplacian;
+  const auto viscous_stress =
+      r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric", "projected"});
+  p.viscous_stress = viscous_stress == "symmetric"   ? ImpsParams::ViscousStress::Symmetric
+                     : viscous_stress == "projected" ? ImpsParams::ViscousStress::Projected
+                                                     : ImpsParams::ViscousStress::Laplacian;
   p.no_slip_ghosts = r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
                          ? ImpsParams::NoSlipGhosts::Implicit
                          : ImpsParams::NoSlipGhosts::Lagged;
@@ -275,11 +276,18 @@ ColumnParams read_column(CaseReader& r, const RunParams& run) {
 }
 
 TaylorCouetteParams read_taylor_couette(CaseReader& r, const CaseConfig& c) {
-  if (c.run.dimension == 3)
-    throw InputError("run.dimension",
-                     "geometry.kind = \"taylor_couette\" is built in 2D only so far");
-  r.ignore("taylor_couette.height");
   TaylorCouetteParams p;
+  if (c.run.dimension == 3) {
+    p.height = r.real("taylor_couette.height", p.height, Limits::positive(), "m");
+    const double levels = p.height / c.run.spacing;
+    if (levels < 4.0 - 1e-9 || std::abs(levels - std::round(levels)) > 1e-6 * levels)
+      throw InputError("taylor_couette.height",
+                       fmt::format("must hold a whole number (at least 4) of spacings of "
+                                   "run.spacing = {:g} m",
+                                   c.run.spacing));
+  } else {
+    r.ignore("taylor_couette.height");
+  }
   p.inner_radius = r.real("taylor_couette.inner_radius", Limits::positive(), "m");
   p.outer_radius =
       r.real("taylor_couette.outer_radius", Limits::above_up_to(p.inner_radius, 1e3), "m");

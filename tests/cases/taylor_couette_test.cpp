@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "support/cli.hpp"
 
 namespace freshflow {
@@ -62,22 +64,45 @@ TEST(TaylorCouette, ThesisCellAtTenMillimetresAndTheTorqueScalesWithTheViscosity
               0.5, 0.01);
 }
 
-// The Bingham cell at 10 mm holds what it does today, not the exact solution (the open
-// criterion is tests/slow/taylor_couette_slow_test.cpp): with the Laplacian form (3.8) the
-// profile is 29.7 % off (18 % of it is the form's continuum limit, tools/couette_viscous_forms.py)
-// and the plug creeps, so the first bin under 1 % of the wall speed is the last. The summary
-// carries the regularized law's exact solution as a reference: 2.07 % from the ideal profile on
-// these bins, r_y 0.1064 m by the probe's criterion.
+// The Bingham cell at 10 mm (the acceptance at 5 mm is tests/slow/taylor_couette_slow_test.cpp):
+// with the projected viscous form and implicit ghosts of the case file, measured 8.98 % from the
+// ideal profile and 7.11 % from the regularized law's exact solution, r_y 0.125 m, wall-reaction
+// torque 7.32 N m/m (0.3 s); the Laplacian form (3.8) gave 29.7 % and a plug creeping to the
+// outer wall (r_y = 0.15 m, the last bin). The summary carries the regularized law's exact
+// solution: 2.07 % from the ideal profile on these bins, r_y 0.1064 m by the probe's criterion.
 TEST(TaylorCouette, BinghamCellAtTenMillimetres) {
   ScratchDir scratch("tc_bingham_10mm");
   const auto s = run_tc("cases/verification/taylor_couette_bingham.toml",
                         "--set run.spacing=0.01 --set run.end_time=0.3", scratch);
-  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.35);
-  EXPECT_GT(s["yield_radius_m"].get<double>(), s["theory"]["yield_radius_m"].get<double>());
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.12);
+  EXPECT_LT(s["velocity_profile_rel_l2_error_vs_regularized"].get<double>(), 0.10);
+  EXPECT_LT(s["yield_radius_m"].get<double>(), 0.14);  // the plug holds still
+  EXPECT_NEAR(s["wall_reaction_torque_per_length_n_m"].get<double>() / 7.0555, 1.0, 0.06);
   const auto& reg = s["theory"]["regularized"];
   EXPECT_NEAR(reg["velocity_profile_rel_l2_error"].get<double>(), 0.0207, 0.001);
   EXPECT_NEAR(reg["yield_radius_m"].get<double>(), 0.1064, 0.0005);
   EXPECT_NEAR(reg["torque_per_length_n_m"].get<double>(), 7.0555, 0.005);
+}
+
+// The 3D cell: rings stacked between free-slip lids (cases/verification/taylor_couette_3d.toml;
+// its 10 mm acceptance is in the slow tests). Here only the layout: 4 levels of the 2D cell's
+// rings at 20 mm, 157 fluid particles each, and the height's check.
+TEST(TaylorCouette, ThreeDimensionalCellStacksTheRingsBetweenLids) {
+  ScratchDir scratch("tc_3d_layout");
+  const auto s = run_tc("cases/verification/taylor_couette_3d.toml",
+                        "--set run.spacing=0.02 --set taylor_couette.height=0.08 "
+                        "--set run.end_time=0.002",
+                        scratch);
+  EXPECT_EQ(s["status"], "finished");
+  EXPECT_EQ(s["fluid_particles"].get<int>(), 4 * 157);
+  ScratchDir bad("tc_3d_bad_height");
+  const auto result = testing::run_freshflow(
+      "run " + testing::source_path("cases/verification/taylor_couette_3d.toml") +
+          " --set taylor_couette.height=0.095 --out " + (bad / "run").string(),
+      bad);
+  EXPECT_EQ(result.code, 2);
+  EXPECT_NE(result.err.find("taylor_couette.height"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(bad / "run"));
 }
 
 TEST(TaylorCouette, BadGapIsRejected) {

@@ -7,24 +7,20 @@
 #include "core/parallel.hpp"
 #include "linalg/row_entries.hpp"
 #include "linalg/stacked_solver.hpp"
+#include "solvers/mps/viscous_pair.hpp"
 
 namespace freshflow {
 namespace {
 
-/// a_ij of (3.8): dt C [2 mu_i mu_j/(mu_i + mu_j)] [2/(rho_i + rho_j)] re_L/r^3; a fluid-wall
-/// pair takes the fluid's viscosity.
+/// a_ij of (3.8): dt C m_ij re_L/r^3, m_ij the pair's viscosity over density (viscous_pair.hpp).
 template <int D>
 double pair_coefficient(const ViscosityProblem<D>& problem, const MpsOperators<D>& ops,
                         std::size_t i, std::size_t j, bool j_is_fluid) {
-  if (problem.decoupled && (*problem.decoupled)[j]) return 0.0;
   const double w =
       ops.laplacian_kernel().laplacian_weight((problem.position[j] - problem.position[i]).norm());
   if (w == 0.0) return 0.0;
-  const auto& mu = problem.viscosity;
-  const double pair_mu =
-      !j_is_fluid ? mu[i] : (mu[i] + mu[j] > 0.0 ? 2.0 * mu[i] * mu[j] / (mu[i] + mu[j]) : 0.0);
-  const auto& rho = problem.density;
-  return problem.time_step * ops.laplacian_coefficient() * pair_mu * 2.0 / (rho[i] + rho[j]) * w;
+  return problem.time_step * ops.laplacian_coefficient() * w *
+         viscous_pair_mobility(problem, i, j, j_is_fluid);
 }
 
 }  // namespace

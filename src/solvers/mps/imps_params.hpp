@@ -33,8 +33,10 @@ struct ImpsParams {
   int picard_iterations = 1;
   /// The viscous term (`mps.viscous_stress`): "laplacian" is (3.8), div(mu grad u), exact for a
   /// constant viscosity; "symmetric" adds the part of div(2 mu D) that (3.8) omits where the
-  /// viscosity varies, (grad u)^T grad mu, explicitly from u^n (docs/taylor_couette.md).
-  enum class ViscousStress { Laplacian, Symmetric };
+  /// viscosity varies, (grad u)^T grad mu, explicitly from u^n; "projected" is the implicit
+  /// pair form of projected_viscosity.hpp, div(2 mu D) with the components coupled
+  /// (docs/taylor_couette.md).
+  enum class ViscousStress { Laplacian, Symmetric, Projected };
   ViscousStress viscous_stress = ViscousStress::Laplacian;
   double picard_tolerance = 1e-3;
   /// The no-slip walls' ghost velocities in the viscosity solve (`mps.no_slip_ghosts`,

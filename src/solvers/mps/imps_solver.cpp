@@ -30,6 +30,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
   set_particle_constants();
   viscosity_.assign(n, 0.0);
   shear_rate_.assign(n, 0.0);
+  shear_velocity_.assign(n, Vec<D>::Zero());
   pressure_offset_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto s = static_cast<std::size_t>(particles_.pressure_source[i]);
@@ -313,8 +314,17 @@ void ImpsSolver<D>::solve_viscosity() {
       config_.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Implicit;
   if (implicit_ghosts) problem.ghosts = &ghosts_;
   const auto& solver = config_.viscosity_solver;
-  update_viscosity(particles_.velocity);  // lagged: the viscosity of u^n
+  const bool projected = config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected;
+  // Lagged: the viscosity of u^n, its shear rate next to no-slip walls taken with the walls at
+  // their ghost velocities (the no-slip field continued through the wall), as the viscous
+  // operator sees them; with the walls' rigid velocity the first rows' shear rate is too low
+  // (Bingham Taylor-Couette at 5 mm: docs/taylor_couette.md).
   set_ghost_velocities();
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    shear_velocity_[i] = is_wall(particles_.type[i]) ? predicted_velocity_[i]
+                                                      : particles_.velocity[i];
+  });
+  update_viscosity(shear_velocity_);
   if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
     add_viscosity_gradient_term();
   stats_.viscosity_iterations = 0;
@@ -335,7 +345,9 @@ void ImpsSolver<D>::solve_viscosity() {
         add_viscosity_gradient_term();
     }
     const auto report =
-        viscosity_solve_.solve(problem, ops_, solver, particles_, predicted_velocity_);
+        projected ? projected_viscosity_solve_.solve(problem, ops_, solver, particles_,
+                                                     predicted_velocity_)
+                  : viscosity_solve_.solve(problem, ops_, solver, particles_, predicted_velocity_);
     stats_.viscosity_iterations += report.iterations;
     ++stats_.picard_iterations;
     if (!report.converged) {
@@ -350,8 +362,12 @@ void ImpsSolver<D>::solve_viscosity() {
   if (!motions_.empty()) {
     std::vector<Vec<D>> centres;
     for (const auto& m : motions_) centres.push_back(m.centre);
-    reactions_ = viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing, particles_,
-                                                 predicted_velocity_, centres);
+    reactions_ = projected ? projected_viscosity_solve_.wall_reactions(
+                                 problem, ops_, config_.run.spacing, particles_,
+                                 predicted_velocity_, centres)
+                           : viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing,
+                                                             particles_, predicted_velocity_,
+                                                             centres);
   }
   for_each_index(particles_.size(), [&](std::size_t j) {  // walls move with their own velocity
     if (is_wall(particles_.type[j])) predicted_velocity_[j] = particles_.velocity[j];

@@ -24,6 +24,7 @@
 #include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
 #include "solvers/mps/implicit_viscosity.hpp"
+#include "solvers/mps/projected_viscosity.hpp"
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/pressure_poisson.hpp"
@@ -111,6 +112,7 @@ class ImpsSolver {
   MpsOperators<D> ops_;
   NeighborSearch<D> search_;
   ImplicitViscosity<D> viscosity_solve_;
+  ProjectedViscosity<D> projected_viscosity_solve_;  // mps.viscous_stress = "projected"
   WallFriction<D> friction_;
   PressurePoisson<D> poisson_;
   Vec<D> gravity_;
@@ -121,6 +123,7 @@ class ImpsSolver {
   std::vector<std::uint8_t> needs_neighbors_;
   std::vector<Vec<D>> predicted_position_;  // r*
   std::vector<Vec<D>> predicted_velocity_;  // u**
+  std::vector<Vec<D>> shear_velocity_;      // u^n with the walls at their ghost velocities
   std::vector<double> predicted_density_;   // n*
   std::vector<WallReaction<D>> reactions_;
   double time_ = 0.0;

@@ -31,6 +31,17 @@ double lattice_laplacian_coefficient(double spacing, const MpsKernel& kernel) {
   return 2.0 * D / second_moment;
 }
 
+/// C_V = 2 / sum_lattice w_V x^2 y^2 / r^2: the projected viscous form's coefficient, which
+/// makes it exact on the lattice for u = (y^2, 0) (projected_viscosity.hpp).
+template <int D>
+double lattice_projected_coefficient(double spacing, const MpsKernel& kernel) {
+  double mixed_moment = 0.0;
+  for_each_lattice_offset<D>(spacing, kernel.re, [&](const Vec<D>& r) {
+    mixed_moment += r[0] * r[0] * r[1] * r[1] / r.squaredNorm() * kernel.projected_weight(r.norm());
+  });
+  return 2.0 / mixed_moment;
+}
+
 }  // namespace
 
 template <int D>
@@ -50,6 +61,7 @@ MpsOperators<D>::MpsOperators(double spacing, double number_density_radius, doub
   });
   kappa_ = dilation / (D * n0_);
   laplacian_coefficient_ = lattice_laplacian_coefficient<D>(spacing, laplacian_kernel_);
+  projected_coefficient_ = lattice_projected_coefficient<D>(spacing, laplacian_kernel_);
   pressure_laplacian_coefficient_ =
       lattice_laplacian_coefficient<D>(spacing, pressure_laplacian_kernel_);
 }

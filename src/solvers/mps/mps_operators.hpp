@@ -39,6 +39,8 @@ class MpsOperators {
   const MpsKernel& laplacian_kernel() const { return laplacian_kernel_; }
   double n0() const { return n0_; }
   double laplacian_coefficient() const { return laplacian_coefficient_; }
+  /// The projected viscous form's C_V, lattice-normalised (projected_viscosity.hpp).
+  double projected_coefficient() const { return projected_coefficient_; }
   /// The pressure Poisson equation's Laplacian (3.11): kernel of radius re_P and its C_P.
   const MpsKernel& pressure_laplacian_kernel() const { return pressure_laplacian_kernel_; }
   double pressure_laplacian_coefficient() const { return pressure_laplacian_coefficient_; }
@@ -63,6 +65,7 @@ class MpsOperators {
   double n0_ = 0.0;
   double kappa_ = 0.0;
   double laplacian_coefficient_ = 0.0;
+  double projected_coefficient_ = 0.0;
   double pressure_laplacian_coefficient_ = 0.0;
 };
 

@@ -1,0 +1,155 @@
+#include "solvers/mps/projected_viscosity.hpp"
+
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "linalg/row_entries.hpp"
+#include "solvers/mps/viscous_pair.hpp"
+
+namespace freshflow {
+namespace {
+
+/// dt C_V m_ij w_V(r_ij) e_ij e_ij^T: the pair's coupling block (zero outside re_L).
+template <int D>
+Eigen::Matrix<double, D, D> pair_block(const ViscosityProblem<D>& problem,
+                                       const MpsOperators<D>& ops, std::size_t i, std::size_t j,
+                                       bool j_is_fluid) {
+  const Vec<D> r = problem.position[j] - problem.position[i];
+  const double r2 = r.squaredNorm();
+  const double w = ops.laplacian_kernel().projected_weight(std::sqrt(r2));
+  if (w == 0.0) return Eigen::Matrix<double, D, D>::Zero();
+  const double a = problem.time_step * ops.projected_coefficient() * w *
+                   viscous_pair_mobility(problem, i, j, j_is_fluid);
+  return a / r2 * (r * r.transpose());
+}
+
+}  // namespace
+
+template <int D>
+Vec<D> projected_viscous_acceleration(const ViscosityProblem<D>& problem,
+                                      const MpsOperators<D>& ops, const Particles<D>& particles,
+                                      std::size_t i, const std::vector<Vec<D>>& velocity) {
+  Vec<D> sum = Vec<D>::Zero();
+  for (auto j : problem.neighbors.neighbors(i)) {
+    const bool j_is_fluid = particles.type[j] == ParticleType::Fluid;
+    sum += pair_block(problem, ops, i, j, j_is_fluid) * (velocity[j] - velocity[i]);
+  }
+  return sum / problem.time_step;
+}
+
+template <int D>
+linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& problem,
+                                                 const MpsOperators<D>& ops,
+                                                 const linalg::SparseSolverParams& params,
+                                                 const Particles<D>& particles,
+                                                 std::vector<Vec<D>>& velocity) {
+  const std::size_t n = particles.size();
+  unknown_of_.assign(n, -1);
+  particle_of_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles.type[i] == ParticleType::Fluid) {
+      unknown_of_[i] = static_cast<int>(particle_of_.size());
+      particle_of_.push_back(i);
+    }
+  const std::size_t blocks = particle_of_.size();
+  const std::size_t rows = D * blocks;
+
+  std::vector<std::vector<std::pair<int, double>>> row_entries(rows);
+  rhs_.resize(static_cast<Eigen::Index>(rows));
+  const WallGhosts<D>* ghosts = problem.ghosts;
+  for_each_index(blocks, [&](std::size_t k) {
+    const std::size_t i = particle_of_[k];
+    for (int c = 0; c < D; ++c) row_entries[D * k + static_cast<std::size_t>(c)].clear();
+    Eigen::Matrix<double, D, D> diagonal = Eigen::Matrix<double, D, D>::Identity();
+    Vec<D> known = velocity[i];
+    for (auto j : problem.neighbors.neighbors(i)) {
+      const auto block = pair_block(problem, ops, i, j, unknown_of_[j] >= 0);
+      if (block.isZero(0.0)) continue;
+      diagonal += block;
+      const auto couple = [&](int unknown, double factor) {  // factor * block on u**_unknown
+        for (int c = 0; c < D; ++c)
+          for (int b = 0; b < D; ++b)
+            row_entries[D * k + static_cast<std::size_t>(c)].emplace_back(D * unknown + b,
+                                                                          factor * block(c, b));
+      };
+      if (unknown_of_[j] >= 0) {
+        couple(unknown_of_[j], -1.0);
+      } else if (ghosts && ghosts->gain[j] != 0.0) {  // u_j = offset_j - gain_j sum_f c_sf u_f
+        known += block * ghosts->offset[j];
+        const auto& stencil = ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])];
+        for (const auto& [f, c] : stencil)
+          if (unknown_of_[f] >= 0) couple(unknown_of_[f], ghosts->gain[j] * c);
+      } else {
+        known += block * velocity[j];  // walls: their prescribed (or lagged ghost) velocity
+      }
+    }
+    if (problem.drag) {
+      diagonal += (*problem.drag)[i] * Eigen::Matrix<double, D, D>::Identity();
+      known += (*problem.drag_rhs)[i];
+    }
+    const int column = static_cast<int>(D * k);
+    for (int c = 0; c < D; ++c) {
+      auto& entries = row_entries[D * k + static_cast<std::size_t>(c)];
+      for (int b = 0; b < D; ++b) entries.emplace_back(column + b, diagonal(c, b));
+      entries.resize(linalg::merge_row_entries(entries.data(), entries.size()));
+      rhs_[static_cast<Eigen::Index>(D * k) + c] = known[c];
+    }
+  });
+  std::vector<int> outer(rows + 1, 0);
+  for (std::size_t r = 0; r < rows; ++r)
+    outer[r + 1] = outer[r] + static_cast<int>(row_entries[r].size());
+  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+  matrix_.resizeNonZeros(outer[rows]);
+  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
+  for_each_index(rows, [&](std::size_t r) {
+    const auto& entries = row_entries[r];
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      matrix_.innerIndexPtr()[outer[r] + static_cast<int>(e)] = entries[e].first;
+      matrix_.valuePtr()[outer[r] + static_cast<int>(e)] = entries[e].second;
+    }
+  });
+
+  solution_.resize(static_cast<Eigen::Index>(rows));
+  for (std::size_t k = 0; k < blocks; ++k)
+    solution_.segment<D>(static_cast<Eigen::Index>(D * k)) = velocity[particle_of_[k]];
+  const auto report = solver_.solve(matrix_, rhs_, solution_, params);
+  if (!report.converged) return report;
+  for_each_index(blocks, [&](std::size_t k) {
+    velocity[particle_of_[k]] = solution_.segment<D>(static_cast<Eigen::Index>(D * k));
+  });
+  return report;
+}
+
+template <int D>
+std::vector<WallReaction<D>> ProjectedViscosity<D>::wall_reactions(
+    const ViscosityProblem<D>& problem, const MpsOperators<D>& ops, double spacing,
+    const Particles<D>& particles, const std::vector<Vec<D>>& velocity,
+    const std::vector<Vec<D>>& centres) const {
+  std::vector<WallReaction<D>> out(centres.size());
+  const double volume = std::pow(spacing, D);
+  for (std::size_t i = 0; i < particles.size(); ++i) {  // serial: a reduction
+    if (particles.type[i] != ParticleType::Fluid) continue;
+    for (auto j : problem.neighbors.neighbors(i)) {
+      const int m = particles.wall_motion[j];
+      if (m < 0 || particles.type[j] == ParticleType::Fluid) continue;
+      const Vec<D> on_fluid = problem.density[i] * volume / problem.time_step *
+                              (pair_block(problem, ops, i, j, false) * (velocity[j] - velocity[i]));
+      auto& r = out[static_cast<std::size_t>(m)];
+      r.force -= on_fluid;
+      const Vec<D> arm = problem.position[j] - centres[static_cast<std::size_t>(m)];
+      r.torque -= arm[0] * on_fluid[1] - arm[1] * on_fluid[0];
+    }
+  }
+  return out;
+}
+
+template Vec<2> projected_viscous_acceleration(const ViscosityProblem<2>&,
+                                               const MpsOperators<2>&, const Particles<2>&,
+                                               std::size_t, const std::vector<Vec<2>>&);
+template Vec<3> projected_viscous_acceleration(const ViscosityProblem<3>&,
+                                               const MpsOperators<3>&, const Particles<3>&,
+                                               std::size_t, const std::vector<Vec<3>>&);
+template class ProjectedViscosity<2>;
+template class ProjectedViscosity<3>;
+
+}  // namespace freshflow
