@@ -44,9 +44,10 @@ TEST(TaylorCouetteSlow, ThreeDimensionalCellAtTenMillimetres) {
 // The Bingham cell (projected viscous form, implicit no-slip ghosts: the case file). The error
 // has two parts: the regularization (beta = 100 s) moves the exact profile 2.0 % from the ideal
 // Bingham one (theory.regularized), and the discretization moves the run from that regularized
-// exact solution; that share is held to 3 % (measured 2.59 %: a sheared zone 20 mm wide met by a
-// 20 mm stencil, against 0.5 % for the Newtonian cell), so 5 % from the ideal profile (measured
-// 4.45 %). The yield radius (the first 5 mm bin under 1 % of the wall speed) within one bin of
+// exact solution; that share is held to 3 % (measured 2.59 %): the sheared zone, R1 to r_y =
+// 56 mm, is 11 spacings wide at 5 mm, as many as the whole Newtonian gap at 10 mm, where the
+// Newtonian profile is 1.9-2.5 % off (tests/cases/taylor_couette_test.cpp). So 5 % from the ideal
+// profile (measured 4.45 %). The yield radius (the first 5 mm bin under 1 % of the wall speed) within one bin of
 // where the regularized exact solution falls under it (0.1064 m, the bin centred at 0.1075 m).
 // The Laplacian form (3.8) alone is 16 % off (18 % in the continuum limit,
 // tools/couette_viscous_forms.py). Before session 6 this test asked 3 % of the ideal profile.
