@@ -5,6 +5,7 @@
 // The case is the 2D water dam break (cases/verification/dam_break_water.toml, dt 0.5 ms) with
 // dt 10x and 100x too long: 2050 particles, a few steps, well under a second each.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -28,11 +29,7 @@ testing::CliResult run_dam_break(const fs::path& dir, const std::string& dt,
       scratch);
 }
 
-std::string fmt_vtu(long index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "particles_%06ld.vtu", index);
-  return name;
-}
+std::string fmt_vtu(long index) { return fmt::format("particles_{:06d}.vtu", index); }
 
 /// The message's "in step N (t = A to B s), particle P at (x, y) m": N, A, B, P, x, y.
 struct Where {
