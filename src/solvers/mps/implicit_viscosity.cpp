@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 
 #include "core/parallel.hpp"
 #include "linalg/row_entries.hpp"
@@ -75,19 +74,9 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     entries.resize(linalg::merge_row_entries(entries.data(), entries.size()));
     rhs_.row(static_cast<Eigen::Index>(k)) = known.transpose();
   });
-  std::vector<int> outer(rows + 1, 0);
-  for (std::size_t k = 0; k < rows; ++k)
-    outer[k + 1] = outer[k] + static_cast<int>(row_entries[k].size());
-  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  matrix_.resizeNonZeros(outer[rows]);
-  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
-  for_each_index(rows, [&](std::size_t k) {
-    const auto& entries = row_entries[k];
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      matrix_.innerIndexPtr()[outer[k] + static_cast<int>(e)] = entries[e].first;
-      matrix_.valuePtr()[outer[k] + static_cast<int>(e)] = entries[e].second;
-    }
-  });
+  linalg::pack_rows(
+      rows, [&](std::size_t k) { return std::span<const std::pair<int, double>>(row_entries[k]); },
+      matrix_);
 
   // The components share the matrix. Conjugate gradients solve them as one stacked system
   // (the matrix read once an iteration for all of them, rows in parallel: stacked_solver.hpp).

@@ -1,7 +1,6 @@
 #include "solvers/mps/pressure_poisson.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "core/parallel.hpp"
 #include "linalg/row_entries.hpp"
@@ -86,18 +85,13 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
         -divergence / dt + problem.density_relaxation * density_error / (dt * dt) + known;
   });
 
-  std::vector<int> outer(rows + 1, 0);
-  std::partial_sum(row_size.begin(), row_size.end(), outer.begin() + 1);
-  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  matrix_.resizeNonZeros(outer[rows]);
-  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
-  for_each_index(rows, [&](std::size_t k) {
-    const auto* entries = scratch.data() + slot[k];
-    for (int e = 0; e < row_size[k]; ++e) {
-      matrix_.innerIndexPtr()[outer[k] + e] = entries[e].first;
-      matrix_.valuePtr()[outer[k] + e] = entries[e].second;
-    }
-  });
+  linalg::pack_rows(
+      rows,
+      [&](std::size_t k) {
+        return std::span<const std::pair<int, double>>(scratch.data() + slot[k],
+                                                       static_cast<std::size_t>(row_size[k]));
+      },
+      matrix_);
 }
 
 template <int D>

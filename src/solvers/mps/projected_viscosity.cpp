@@ -95,19 +95,9 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
       rhs_[static_cast<Eigen::Index>(D * k) + c] = known[c];
     }
   });
-  std::vector<int> outer(rows + 1, 0);
-  for (std::size_t r = 0; r < rows; ++r)
-    outer[r + 1] = outer[r] + static_cast<int>(row_entries[r].size());
-  matrix_.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  matrix_.resizeNonZeros(outer[rows]);
-  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
-  for_each_index(rows, [&](std::size_t r) {
-    const auto& entries = row_entries[r];
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      matrix_.innerIndexPtr()[outer[r] + static_cast<int>(e)] = entries[e].first;
-      matrix_.valuePtr()[outer[r] + static_cast<int>(e)] = entries[e].second;
-    }
-  });
+  linalg::pack_rows(
+      rows, [&](std::size_t k) { return std::span<const std::pair<int, double>>(row_entries[k]); },
+      matrix_);
 
   solution_.resize(static_cast<Eigen::Index>(rows));
   for (std::size_t k = 0; k < blocks; ++k)
