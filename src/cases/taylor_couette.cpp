@@ -43,8 +43,8 @@ double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsOperat
                            const std::vector<std::uint8_t>& lids) {
   const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i), &lids);
   const Eigen::Matrix<double, D, D> rate = 0.5 * (grad + grad.transpose());
-  const double mu = effective_viscosity(
-      law, {shear_rate<D>(grad), p.pressure[i], p.shearing_time[i]});
+  const double mu =
+      effective_viscosity(law, {shear_rate<D>(grad), p.pressure[i], p.shearing_time[i]});
   const auto& x = p.position[i];
   const double r = std::hypot(x[0], x[1]);
   Vec<D> e_r = Vec<D>::Zero(), e_t = Vec<D>::Zero();
@@ -204,16 +204,16 @@ class TaylorCouetteProbe final : public Probe<D> {
     const double margin = stress_.number_density_radius * spacing_;
     const int bins =
         static_cast<int>(std::lround((params_.outer_radius - params_.inner_radius) / spacing_));
-    if (torque_bin_count_.empty()) torque_bin_r_.assign(bins, 0.0), torque_bin_sum_ = torque_bin_r_,
-                                   torque_bin_count_ = torque_bin_r_;
+    if (torque_bin_count_.empty())
+      torque_bin_r_.assign(bins, 0.0), torque_bin_sum_ = torque_bin_r_,
+                                       torque_bin_count_ = torque_bin_r_;
     double sum = 0.0;
     long count = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!needs[i]) continue;
       const double r = std::hypot(p.position[i][0], p.position[i][1]);
       const int k = static_cast<int>(std::floor((r - params_.inner_radius) / spacing_));
-      const bool interior =
-          r > params_.inner_radius + margin && r < params_.outer_radius - margin;
+      const bool interior = r > params_.inner_radius + margin && r < params_.outer_radius - margin;
       if (!interior && !averaging) continue;
       const double t = shear_stress_torque(i, p, *ops_, *search_, stress_.rheology, lids);
       if (interior) sum += t, ++count;

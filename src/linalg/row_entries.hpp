@@ -33,8 +33,7 @@ inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t 
 template <class Row>
 void pack_rows(std::size_t rows, Row row, SparseMatrix& matrix) {
   std::vector<int> outer(rows + 1, 0);
-  for (std::size_t k = 0; k < rows; ++k)
-    outer[k + 1] = outer[k] + static_cast<int>(row(k).size());
+  for (std::size_t k = 0; k < rows; ++k) outer[k + 1] = outer[k] + static_cast<int>(row(k).size());
   matrix.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
   matrix.resizeNonZeros(outer[rows]);
   std::copy(outer.begin(), outer.end(), matrix.outerIndexPtr());

@@ -30,14 +30,7 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
                                                 const linalg::SparseSolverParams& params,
                                                 const Particles<D>& particles,
                                                 std::vector<Vec<D>>& velocity) {
-  const std::size_t n = particles.size();
-  unknown_of_.assign(n, -1);
-  particle_of_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (particles.type[i] == ParticleType::Fluid) {
-      unknown_of_[i] = static_cast<int>(particle_of_.size());
-      particle_of_.push_back(i);
-    }
+  number_fluid_unknowns(particles, unknown_of_, particle_of_);
   const std::size_t rows = particle_of_.size();
 
   // Each row's entries are collected (an implicit ghost adds the fluid particles of its mirror
@@ -133,24 +126,10 @@ std::vector<WallReaction<D>> ImplicitViscosity<D>::wall_reactions(
     const ViscosityProblem<D>& problem, const MpsOperators<D>& ops, double spacing,
     const Particles<D>& particles, const std::vector<Vec<D>>& velocity,
     const std::vector<Vec<D>>& centres) const {
-  std::vector<WallReaction<D>> out(centres.size());
-  const double volume = std::pow(spacing, D);
-  for (std::size_t i = 0; i < particles.size();
-       ++i) {  // serial: a reduction, same for any thread count
-    if (particles.type[i] != ParticleType::Fluid) continue;
-    for (auto j : problem.neighbors.neighbors(i)) {
-      const int m = particles.wall_motion[j];
-      if (m < 0 || particles.type[j] == ParticleType::Fluid) continue;
-      const double a = pair_coefficient(problem, ops, i, j, false);
-      const Vec<D> on_fluid =
-          problem.density[i] * volume * a / problem.time_step * (velocity[j] - velocity[i]);
-      auto& r = out[static_cast<std::size_t>(m)];
-      r.force -= on_fluid;
-      const Vec<D> arm = problem.position[j] - centres[static_cast<std::size_t>(m)];
-      r.torque -= arm[0] * on_fluid[1] - arm[1] * on_fluid[0];
-    }
-  }
-  return out;
+  return viscous_wall_reactions(
+      problem, spacing, particles, centres, [&](std::size_t i, std::size_t j) -> Vec<D> {
+        return pair_coefficient(problem, ops, i, j, false) * (velocity[j] - velocity[i]);
+      });
 }
 
 template class ImplicitViscosity<2>;

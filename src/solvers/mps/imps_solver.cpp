@@ -169,9 +169,8 @@ template <int D>
 void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] != ParticleType::Fluid) return;
-    shear_rate_[i] = freshflow::shear_rate<D>(
-        velocity_gradient(i, particles_.position, velocity, ops_, search_.neighbors(i),
-                          &friction_.decoupled()));
+    shear_rate_[i] = freshflow::shear_rate<D>(velocity_gradient(
+        i, particles_.position, velocity, ops_, search_.neighbors(i), &friction_.decoupled()));
   });
   for (std::size_t m = 0; m < config_.materials.size(); ++m)
     std::visit(
@@ -186,9 +185,9 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
 }
 
 /// No-slip ghost velocities (after Adami, Hu & Adams 2012, extended linearly through the layers):
-/// a first-layer wall particle s mirrors the fluid at its side, u_s = v_s + V(m_s) - u~_s, with u~_s the
-/// fluid velocity at the mirror image of s across the wall surface; a wall particle of layer k
-/// (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(V(m_s) - u~_s) with s its
+/// a first-layer wall particle s mirrors the fluid at its side, u_s = v_s + V(m_s) - u~_s, with
+/// u~_s the fluid velocity at the mirror image of s across the wall surface; a wall particle of
+/// layer k (depth (k + 1/2) l0) continues that line, u_j = v_j + (2k + 1)(V(m_s) - u~_s) with s its
 /// source, m_s its mirror point and V the wall's rigid motion (extended through the fluid), i.e.
 /// the velocity relative to the wall, u - V, is continued as an odd function of the depth.
 /// With the walls' own velocity instead, the fluid next to a wall sees the wall's rigid motion as
@@ -301,8 +300,7 @@ void ImpsSolver<D>::add_viscosity_gradient_term() {
 template <int D>
 void ImpsSolver<D>::solve_viscosity() {
   const auto start = std::chrono::steady_clock::now();
-  friction_.update(particles_, search_, ops_, config_.run.spacing, config_.run.time_step,
-                   density_);
+  friction_.update(particles_, search_, ops_, config_.run.spacing, config_.run.time_step, density_);
   ViscosityProblem<D> problem{particles_.position, viscosity_, density_, search_,
                               config_.run.time_step};
   if (friction_.active()) {
@@ -310,8 +308,7 @@ void ImpsSolver<D>::solve_viscosity() {
     problem.drag = &friction_.drag();
     problem.drag_rhs = &friction_.drag_rhs();
   }
-  const bool implicit_ghosts =
-      config_.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Implicit;
+  const bool implicit_ghosts = config_.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Implicit;
   if (implicit_ghosts) problem.ghosts = &ghosts_;
   const auto& solver = config_.viscosity_solver;
   const bool projected = config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected;
@@ -321,8 +318,8 @@ void ImpsSolver<D>::solve_viscosity() {
   // (Bingham Taylor-Couette at 5 mm: docs/taylor_couette.md).
   set_ghost_velocities();
   for_each_index(particles_.size(), [&](std::size_t i) {
-    shear_velocity_[i] = is_wall(particles_.type[i]) ? predicted_velocity_[i]
-                                                      : particles_.velocity[i];
+    shear_velocity_[i] =
+        is_wall(particles_.type[i]) ? predicted_velocity_[i] : particles_.velocity[i];
   });
   update_viscosity(shear_velocity_);
   if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
@@ -362,12 +359,12 @@ void ImpsSolver<D>::solve_viscosity() {
   if (!motions_.empty()) {
     std::vector<Vec<D>> centres;
     for (const auto& m : motions_) centres.push_back(m.centre);
-    reactions_ = projected ? projected_viscosity_solve_.wall_reactions(
-                                 problem, ops_, config_.run.spacing, particles_,
-                                 predicted_velocity_, centres)
-                           : viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing,
-                                                             particles_, predicted_velocity_,
-                                                             centres);
+    reactions_ =
+        projected
+            ? projected_viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing,
+                                                        particles_, predicted_velocity_, centres)
+            : viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing, particles_,
+                                              predicted_velocity_, centres);
   }
   for_each_index(particles_.size(), [&](std::size_t j) {  // walls move with their own velocity
     if (is_wall(particles_.type[j])) predicted_velocity_[j] = particles_.velocity[j];

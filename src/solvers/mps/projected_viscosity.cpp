@@ -43,14 +43,7 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
                                                  const linalg::SparseSolverParams& params,
                                                  const Particles<D>& particles,
                                                  std::vector<Vec<D>>& velocity) {
-  const std::size_t n = particles.size();
-  unknown_of_.assign(n, -1);
-  particle_of_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (particles.type[i] == ParticleType::Fluid) {
-      unknown_of_[i] = static_cast<int>(particle_of_.size());
-      particle_of_.push_back(i);
-    }
+  number_fluid_unknowns(particles, unknown_of_, particle_of_);
   const std::size_t blocks = particle_of_.size();
   const std::size_t rows = D * blocks;
 
@@ -115,30 +108,18 @@ std::vector<WallReaction<D>> ProjectedViscosity<D>::wall_reactions(
     const ViscosityProblem<D>& problem, const MpsOperators<D>& ops, double spacing,
     const Particles<D>& particles, const std::vector<Vec<D>>& velocity,
     const std::vector<Vec<D>>& centres) const {
-  std::vector<WallReaction<D>> out(centres.size());
-  const double volume = std::pow(spacing, D);
-  for (std::size_t i = 0; i < particles.size(); ++i) {  // serial: a reduction
-    if (particles.type[i] != ParticleType::Fluid) continue;
-    for (auto j : problem.neighbors.neighbors(i)) {
-      const int m = particles.wall_motion[j];
-      if (m < 0 || particles.type[j] == ParticleType::Fluid) continue;
-      const Vec<D> on_fluid = problem.density[i] * volume / problem.time_step *
-                              (pair_block(problem, ops, i, j, false) * (velocity[j] - velocity[i]));
-      auto& r = out[static_cast<std::size_t>(m)];
-      r.force -= on_fluid;
-      const Vec<D> arm = problem.position[j] - centres[static_cast<std::size_t>(m)];
-      r.torque -= arm[0] * on_fluid[1] - arm[1] * on_fluid[0];
-    }
-  }
-  return out;
+  return viscous_wall_reactions(
+      problem, spacing, particles, centres, [&](std::size_t i, std::size_t j) -> Vec<D> {
+        return pair_block(problem, ops, i, j, false) * (velocity[j] - velocity[i]);
+      });
 }
 
-template Vec<2> projected_viscous_acceleration(const ViscosityProblem<2>&,
-                                               const MpsOperators<2>&, const Particles<2>&,
-                                               std::size_t, const std::vector<Vec<2>>&);
-template Vec<3> projected_viscous_acceleration(const ViscosityProblem<3>&,
-                                               const MpsOperators<3>&, const Particles<3>&,
-                                               std::size_t, const std::vector<Vec<3>>&);
+template Vec<2> projected_viscous_acceleration(const ViscosityProblem<2>&, const MpsOperators<2>&,
+                                               const Particles<2>&, std::size_t,
+                                               const std::vector<Vec<2>>&);
+template Vec<3> projected_viscous_acceleration(const ViscosityProblem<3>&, const MpsOperators<3>&,
+                                               const Particles<3>&, std::size_t,
+                                               const std::vector<Vec<3>>&);
 template class ProjectedViscosity<2>;
 template class ProjectedViscosity<3>;
 

@@ -1,12 +1,16 @@
 #pragma once
-// The pair viscosity of the implicit viscous operators (implicit_viscosity.hpp,
-// projected_viscosity.hpp), thesis (4.3)/(4.7): the harmonic mean of the pair's viscosities
-// over the arithmetic mean of their densities,
+// What the implicit viscous operators (implicit_viscosity.hpp, projected_viscosity.hpp) share:
+// the numbering of their unknowns, the walls' reactions, and the pair viscosity of thesis
+// (4.3)/(4.7), the harmonic mean of the pair's viscosities over the arithmetic mean of their
+// densities,
 //
 //   m_ij = [2 mu_i mu_j/(mu_i + mu_j)] [2/(rho_i + rho_j)]
 //
 // A fluid-wall pair takes the fluid particle's viscosity; a wall outside the coupling (a
 // slipping wall, wall_friction.hpp) gives 0.
+
+#include <cmath>
+#include <vector>
 
 #include "solvers/mps/implicit_viscosity.hpp"
 
@@ -21,6 +25,48 @@ double viscous_pair_mobility(const ViscosityProblem<D>& problem, std::size_t i, 
       !j_is_fluid ? mu[i] : (mu[i] + mu[j] > 0.0 ? 2.0 * mu[i] * mu[j] / (mu[i] + mu[j]) : 0.0);
   const auto& rho = problem.density;
   return pair_mu * 2.0 / (rho[i] + rho[j]);
+}
+
+/// Numbers the fluid particles in order: unknown_of[i] is particle i's unknown (-1 for walls),
+/// particle_of[k] the particle of unknown k.
+template <int D>
+void number_fluid_unknowns(const Particles<D>& particles, std::vector<int>& unknown_of,
+                           std::vector<std::size_t>& particle_of) {
+  unknown_of.assign(particles.size(), -1);
+  particle_of.clear();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.type[i] == ParticleType::Fluid) {
+      unknown_of[i] = static_cast<int>(particle_of.size());
+      particle_of.push_back(i);
+    }
+}
+
+/// Viscous reactions of the walls with motion index m (particles.wall_motion == m) on the solved
+/// velocities: force and torque (about centres[m], in the xy plane) of the fluid-wall pairs,
+/// pair_acceleration(i, j) giving the acceleration of fluid i by wall j times dt (the operator's
+/// pair term), so that the force on i is rho_i l0^d pair_acceleration / dt. Serial: a
+/// reduction, the same for any thread count.
+template <int D, class PairAcceleration>
+std::vector<WallReaction<D>> viscous_wall_reactions(const ViscosityProblem<D>& problem,
+                                                    double spacing, const Particles<D>& particles,
+                                                    const std::vector<Vec<D>>& centres,
+                                                    PairAcceleration pair_acceleration) {
+  std::vector<WallReaction<D>> out(centres.size());
+  const double volume = std::pow(spacing, D);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.type[i] != ParticleType::Fluid) continue;
+    for (auto j : problem.neighbors.neighbors(i)) {
+      const int m = particles.wall_motion[j];
+      if (m < 0 || particles.type[j] == ParticleType::Fluid) continue;
+      const Vec<D> on_fluid =
+          problem.density[i] * volume / problem.time_step * pair_acceleration(i, j);
+      auto& r = out[static_cast<std::size_t>(m)];
+      r.force -= on_fluid;
+      const Vec<D> arm = problem.position[j] - centres[static_cast<std::size_t>(m)];
+      r.torque -= arm[0] * on_fluid[1] - arm[1] * on_fluid[0];
+    }
+  }
+  return out;
 }
 
 }  // namespace freshflow
