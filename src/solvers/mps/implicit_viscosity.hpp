@@ -18,49 +18,25 @@
 
 #include <vector>
 
-#include "core/neighbor_search.hpp"
-#include "core/particles.hpp"
 #include "linalg/stacked_solver.hpp"
-#include "models/walls/wall_reaction.hpp"
-#include "solvers/mps/mps_operators.hpp"
-#include "solvers/mps/wall_ghosts.hpp"
+#include "solvers/mps/viscous_operator.hpp"
 
 namespace freshflow {
 
 template <int D>
-struct ViscosityProblem {
-  const std::vector<Vec<D>>& position;   ///< r^n
-  const std::vector<double>& viscosity;  ///< effective viscosity of each particle (Pa s)
-  const std::vector<double>& density;    ///< rho of each particle
-  const NeighborSearch<D>& neighbors;    ///< built at r^n
-  double time_step;
-  const std::vector<std::uint8_t>* decoupled = nullptr;  ///< walls outside the coupling
-  const std::vector<double>* drag = nullptr;             ///< wall drag on the diagonal
-  const std::vector<Vec<D>>* drag_rhs = nullptr;         ///< its normal part, given back
-  /// The no-slip ghosts taken implicitly (wall_ghosts.hpp): a wall neighbour j enters as
-  /// offset_j - gain_j sum_f c_sf u**_f, which makes the matrix nonsymmetric (BiCGSTAB).
-  /// nullptr: the walls' velocities as given (lagged ghosts).
-  const WallGhosts<D>* ghosts = nullptr;
-};
-
-template <int D>
-class ImplicitViscosity {
+class ImplicitViscosity final : public ViscousOperator<D> {
  public:
-  /// Replaces the fluid velocities in `velocity` (u* on entry) by u**; the previous u** is
-  /// the initial guess. Returns the report of the component that took most iterations.
+  /// The report is the component's that took most iterations.
   linalg::SolveReport solve(const ViscosityProblem<D>& problem, const MpsOperators<D>& ops,
                             const linalg::SparseSolverParams& params, const Particles<D>& particles,
-                            std::vector<Vec<D>>& velocity);
+                            std::vector<Vec<D>>& velocity) override;
 
-  std::size_t unknowns() const { return particle_of_.size(); }
-
-  /// Viscous reactions of the walls with motion index m (particles.wall_motion == m) on the
-  /// solved velocities: the force on fluid i from wall j is rho_i l0^d a_ij/dt (u_j - u_i).
+  /// The force on fluid i from wall j is rho_i l0^d a_ij/dt (u_j - u_i).
   std::vector<WallReaction<D>> wall_reactions(const ViscosityProblem<D>& problem,
                                               const MpsOperators<D>& ops, double spacing,
                                               const Particles<D>& particles,
                                               const std::vector<Vec<D>>& velocity,
-                                              const std::vector<Vec<D>>& centres) const;
+                                              const std::vector<Vec<D>>& centres) const override;
 
  private:
   std::vector<int> unknown_of_;

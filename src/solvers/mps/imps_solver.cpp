@@ -9,7 +9,9 @@
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "models/rheology/shearing_clock.hpp"
+#include "solvers/mps/implicit_viscosity.hpp"
 #include "solvers/mps/pressure_gradient.hpp"
+#include "solvers/mps/projected_viscosity.hpp"
 #include "solvers/mps/shear_rate.hpp"
 
 namespace freshflow {
@@ -24,6 +26,10 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
       search_(geometry.domain, ops_.max_radius()),
       friction_(config_.wall_slip, geometry.wall_area_per_particle),
       gravity_(-config_.run.gravity * up<D>()) {
+  if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected)
+    viscous_operator_ = std::make_unique<ProjectedViscosity<D>>();
+  else
+    viscous_operator_ = std::make_unique<ImplicitViscosity<D>>();
   // Sort once by cell for memory locality; every later loop walks particles in this order.
   particles_.reorder(cell_order(search_, particles_.position));
   const std::size_t n = particles_.size();
@@ -311,7 +317,6 @@ void ImpsSolver<D>::solve_viscosity() {
   const bool implicit_ghosts = config_.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Implicit;
   if (implicit_ghosts) problem.ghosts = &ghosts_;
   const auto& solver = config_.viscosity_solver;
-  const bool projected = config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected;
   // Lagged: the viscosity of u^n, its shear rate next to no-slip walls taken with the walls at
   // their ghost velocities (the no-slip field continued through the wall), as the viscous
   // operator sees them; with the walls' rigid velocity the first rows' shear rate is too low
@@ -342,9 +347,7 @@ void ImpsSolver<D>::solve_viscosity() {
         add_viscosity_gradient_term();
     }
     const auto report =
-        projected ? projected_viscosity_solve_.solve(problem, ops_, solver, particles_,
-                                                     predicted_velocity_)
-                  : viscosity_solve_.solve(problem, ops_, solver, particles_, predicted_velocity_);
+        viscous_operator_->solve(problem, ops_, solver, particles_, predicted_velocity_);
     stats_.viscosity_iterations += report.iterations;
     ++stats_.picard_iterations;
     if (!report.converged) {
@@ -359,12 +362,8 @@ void ImpsSolver<D>::solve_viscosity() {
   if (!motions_.empty()) {
     std::vector<Vec<D>> centres;
     for (const auto& m : motions_) centres.push_back(m.centre);
-    reactions_ =
-        projected
-            ? projected_viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing,
-                                                        particles_, predicted_velocity_, centres)
-            : viscosity_solve_.wall_reactions(problem, ops_, config_.run.spacing, particles_,
-                                              predicted_velocity_, centres);
+    reactions_ = viscous_operator_->wall_reactions(problem, ops_, config_.run.spacing, particles_,
+                                                   predicted_velocity_, centres);
   }
   for_each_index(particles_.size(), [&](std::size_t j) {  // walls move with their own velocity
     if (is_wall(particles_.type[j])) predicted_velocity_[j] = particles_.velocity[j];

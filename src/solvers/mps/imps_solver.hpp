@@ -15,6 +15,7 @@
 // dt g into a boundary layer each step, a rotational velocity that the pressure projection
 // cannot remove, and a column at rest creeps in convection cells (docs/imps.md).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,14 +24,13 @@
 #include "core/run_params.hpp"
 #include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
-#include "solvers/mps/implicit_viscosity.hpp"
-#include "solvers/mps/projected_viscosity.hpp"
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/pressure_poisson.hpp"
-#include "solvers/solver_state.hpp"
+#include "solvers/mps/viscous_operator.hpp"
 #include "solvers/mps/wall_friction.hpp"
 #include "solvers/mps/wall_ghosts.hpp"
+#include "solvers/solver_state.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -85,7 +85,7 @@ class ImpsSolver {
   void begin_prediction();                                     // u** from u^n, wall velocities
   void update_viscosity(const std::vector<Vec<D>>& velocity);  // stage 2
   void set_ghost_velocities();                                 // no-slip walls for stage 3
-  void add_viscosity_gradient_term();  // mps.viscous_stress = "symmetric"
+  void add_viscosity_gradient_term();                          // mps.viscous_stress = "symmetric"
   void solve_viscosity();                                      // stage 3
   void apply_body_forces();                                    // stage 4
   void predict_positions();                                    // stage 5
@@ -111,8 +111,7 @@ class ImpsSolver {
   std::optional<std::size_t> pressure_reference_;
   MpsOperators<D> ops_;
   NeighborSearch<D> search_;
-  ImplicitViscosity<D> viscosity_solve_;
-  ProjectedViscosity<D> projected_viscosity_solve_;  // mps.viscous_stress = "projected"
+  std::unique_ptr<ViscousOperator<D>> viscous_operator_;  // by mps.viscous_stress
   WallFriction<D> friction_;
   PressurePoisson<D> poisson_;
   Vec<D> gravity_;

@@ -18,13 +18,7 @@
 
 #include <vector>
 
-#include "core/neighbor_search.hpp"
-#include "core/particles.hpp"
-#include "linalg/sparse_solver.hpp"
-#include "models/walls/wall_reaction.hpp"
-#include "solvers/mps/implicit_viscosity.hpp"
-#include "solvers/mps/mps_operators.hpp"
-#include "solvers/mps/wall_ghosts.hpp"
+#include "solvers/mps/viscous_operator.hpp"
 
 namespace freshflow {
 
@@ -37,13 +31,13 @@ Vec<D> projected_viscous_acceleration(const ViscosityProblem<D>& problem,
                                       std::size_t i, const std::vector<Vec<D>>& velocity);
 
 template <int D>
-class ProjectedViscosity {
+class ProjectedViscosity final : public ViscousOperator<D> {
  public:
   /// Replaces the fluid velocities in `velocity` (u* on entry) by u**; the previous u** is
   /// the initial guess.
   linalg::SolveReport solve(const ViscosityProblem<D>& problem, const MpsOperators<D>& ops,
                             const linalg::SparseSolverParams& params, const Particles<D>& particles,
-                            std::vector<Vec<D>>& velocity);
+                            std::vector<Vec<D>>& velocity) override;
 
   /// Viscous reactions of the walls with motion index m on the solved velocities: the force on
   /// fluid i from wall j is rho_i l0^d C_V m_ij w_V e_ij e_ij^T (u_j - u_i).
@@ -51,7 +45,7 @@ class ProjectedViscosity {
                                               const MpsOperators<D>& ops, double spacing,
                                               const Particles<D>& particles,
                                               const std::vector<Vec<D>>& velocity,
-                                              const std::vector<Vec<D>>& centres) const;
+                                              const std::vector<Vec<D>>& centres) const override;
 
  private:
   std::vector<int> unknown_of_;

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-#include "solvers/mps/implicit_viscosity.hpp"
+#include "solvers/mps/viscous_operator.hpp"
 
 namespace freshflow {
 
