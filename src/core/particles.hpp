@@ -49,6 +49,8 @@ struct Particles {
   std::vector<std::uint8_t> material;
   std::vector<std::int32_t> body;  ///< rigid cluster index, -1 when none
   std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
+  std::vector<double> shear_rate;     ///< 1/s, (3.16), as the solver's last viscosity update saw it
+  std::vector<double> viscosity;      ///< Pa s, the law's effective viscosity at that shear rate
 
   std::size_t size() const { return position.size(); }
 
@@ -66,6 +68,8 @@ struct Particles {
     material.push_back(static_cast<std::uint8_t>(seed.material));
     body.push_back(-1);
     shearing_time.push_back(0.0);
+    shear_rate.push_back(0.0);
+    viscosity.push_back(0.0);
   }
 
   std::size_t count(ParticleType t) const {
@@ -89,6 +93,8 @@ struct Particles {
     f(std::string_view{"material"}, material, FieldRole::Value);
     f(std::string_view{"body"}, body, FieldRole::Value);
     f(std::string_view{"shearing_time"}, shearing_time, FieldRole::Value);
+    f(std::string_view{"shear_rate"}, shear_rate, FieldRole::Value);
+    f(std::string_view{"viscosity"}, viscosity, FieldRole::Value);
   }
 
   /// Puts particle order[k] at position k for every field; index fields follow their particles.

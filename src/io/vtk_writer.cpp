@@ -79,6 +79,8 @@ std::string vtu_document(const Particles<D>& p) {
   doc += data_array("UInt8", "free_surface", 1, p.free_surface);
   doc += data_array("Int32", "wall_layer", 1, p.wall_layer);
   doc += data_array("Float64", "shearing_time", 1, p.shearing_time);
+  doc += data_array("Float64", "shear_rate", 1, p.shear_rate);
+  doc += data_array("Float64", "viscosity", 1, p.viscosity);
   doc += "</PointData>\n<Points>\n";
   doc += data_array("Float64", "", 3, as_xyz<D>(p.position));
   doc += "</Points>\n<Cells>\n";

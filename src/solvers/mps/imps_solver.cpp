@@ -34,8 +34,8 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
   particles_.reorder(cell_order(search_, particles_.position));
   const std::size_t n = particles_.size();
   set_particle_constants();
-  viscosity_.assign(n, 0.0);
-  shear_rate_.assign(n, 0.0);
+  particles_.viscosity.assign(n, 0.0);
+  particles_.shear_rate.assign(n, 0.0);
   shear_velocity_.assign(n, Vec<D>::Zero());
   pressure_offset_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -175,7 +175,7 @@ template <int D>
 void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] != ParticleType::Fluid) return;
-    shear_rate_[i] = freshflow::shear_rate<D>(velocity_gradient(
+    particles_.shear_rate[i] = freshflow::shear_rate<D>(velocity_gradient(
         i, particles_.position, velocity, ops_, search_.neighbors(i), &friction_.decoupled()));
   });
   for (std::size_t m = 0; m < config_.materials.size(); ++m)
@@ -183,8 +183,8 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
         [&](const auto& law) {
           for_each_index(particles_.size(), [&](std::size_t i) {
             if (particles_.material[i] == m)
-              viscosity_[i] = effective_viscosity(
-                  law, {shear_rate_[i], particles_.pressure[i], particles_.shearing_time[i]});
+              particles_.viscosity[i] = effective_viscosity(
+                  law, {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
           });
         },
         config_.materials[m].rheology);
@@ -292,7 +292,7 @@ void ImpsSolver<D>::add_viscosity_gradient_term() {
       const double w = ops_.kernel().weight(std::sqrt(r2));
       if (w == 0.0) continue;
       moment += (w / r2) * r * r.transpose();
-      flux += (w / r2) * (viscosity_[j] - viscosity_[i]) * r;
+      flux += (w / r2) * (particles_.viscosity[j] - particles_.viscosity[i]) * r;
     }
     if (std::abs(moment.determinant()) < 1e-6 * std::pow(moment.trace() / D, D)) return;
     const Vec<D> grad_mu = moment.inverse() * flux;  // moment is symmetric
@@ -307,7 +307,7 @@ template <int D>
 void ImpsSolver<D>::solve_viscosity() {
   const auto start = std::chrono::steady_clock::now();
   friction_.update(particles_, search_, ops_, config_.run.spacing, config_.run.time_step, density_);
-  ViscosityProblem<D> problem{particles_.position, viscosity_, density_, search_,
+  ViscosityProblem<D> problem{particles_.position, particles_.viscosity, density_, search_,
                               config_.run.time_step};
   if (friction_.active()) {
     problem.decoupled = &friction_.decoupled();
@@ -332,12 +332,12 @@ void ImpsSolver<D>::solve_viscosity() {
   stats_.viscosity_iterations = 0;
   for (int k = 0; k < config_.mps.picard_iterations; ++k) {
     if (k > 0) {  // Picard: the viscosity of the last u**, then solve again from u^n
-      const auto previous = viscosity_;
+      const auto previous = particles_.viscosity;
       update_viscosity(predicted_velocity_);
       double change = 0.0;
       for (std::size_t i = 0; i < particles_.size(); ++i)
         if (particles_.type[i] == ParticleType::Fluid && previous[i] > 0.0)
-          change = std::max(change, std::abs(viscosity_[i] - previous[i]) / previous[i]);
+          change = std::max(change, std::abs(particles_.viscosity[i] - previous[i]) / previous[i]);
       if (change < config_.mps.picard_tolerance) break;
       for_each_index(particles_.size(), [&](std::size_t i) {
         if (particles_.type[i] == ParticleType::Fluid)
@@ -474,7 +474,7 @@ void ImpsSolver<D>::step() {
   solve_pressure();
   correct();
   check_state();
-  advance_shearing_time(particles_, shear_rate_, config_.materials, config_.run.time_step);
+  advance_shearing_time(particles_, particles_.shear_rate, config_.materials, config_.run.time_step);
   time_ += config_.run.time_step;
   ++step_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -74,8 +74,8 @@ class ImpsSolver {
   const StepStats& stats() const { return stats_; }
   /// Viscous force and torque of the fluid on each wall motion, from the last step.
   const std::vector<WallReaction<D>>& wall_reactions() const { return reactions_; }
-  const std::vector<double>& viscosity() const { return viscosity_; }
-  const std::vector<double>& shear_rate() const { return shear_rate_; }
+  const std::vector<double>& viscosity() const { return particles_.viscosity; }
+  const std::vector<double>& shear_rate() const { return particles_.shear_rate; }
   /// The slip walls' drag of the last step (empty shares when no wall slips).
   const WallFriction<D>& wall_friction() const { return friction_; }
 
@@ -116,8 +116,6 @@ class ImpsSolver {
   PressurePoisson<D> poisson_;
   Vec<D> gravity_;
   std::vector<double> density_;
-  std::vector<double> viscosity_;  // effective viscosity of each particle
-  std::vector<double> shear_rate_;
   std::vector<double> pressure_offset_;  // hydrostatic offset of each dummy wall
   std::vector<std::uint8_t> needs_neighbors_;
   std::vector<Vec<D>> predicted_position_;  // r*

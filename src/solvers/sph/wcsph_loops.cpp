@@ -70,7 +70,7 @@ void WcsphSolver<D>::rates() {
               ? flux
               : Mat(flux * moment.inverse());
     velocity_gradient_[i] = g;
-    shear_rate_[i] = freshflow::shear_rate<D>(g);
+    particles_.shear_rate[i] = freshflow::shear_rate<D>(g);
   });
   const double cap = config_.sph.viscosity_cap;
   for (std::size_t m = 0; m < config_.materials.size(); ++m)
@@ -80,8 +80,8 @@ void WcsphSolver<D>::rates() {
           for_each_index(particles_.size(), [&](std::size_t i) {
             if (particles_.material[i] != m || !is_fluid(type[i])) return;
             const double mu = effective_viscosity(
-                law, {shear_rate_[i], particles_.pressure[i], particles_.shearing_time[i]});
-            viscosity_[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
+                law, {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
+            particles_.viscosity[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
           });
         },
         config_.materials[m].rheology);
@@ -107,12 +107,12 @@ void WcsphSolver<D>::accelerations() {
       const Vec<D> grad = kernel_.gradient(r_ij);
       if (fluid) {
         a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
-        a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[j], density_[j],
+        a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[j], density_[j],
                                   r_ij, u_ij, grad, h);
       } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
                 // viscosity, and Monaghan's repulsion
         if (slipping.empty() || !slipping[j]) {
-          a += sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j],
+          a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[i], rho0_[j],
                                     r_ij, u_ij, grad, h);
           a += wall_.acceleration<D>(r_ij);
         } else {  // a slipping wall: the part along the wall of its pressure term, its
@@ -141,7 +141,7 @@ double WcsphSolver<D>::adaptive_step() const {
     force = std::min(force, force_step(h, acceleration_[i].norm()));
     cv = std::min(cv, courant_viscous_step(h, c, courant_term_[i]));
     viscous =
-        std::min(viscous, viscous_step(h, density_[i], viscosity_[i], config_.sph.viscous_number));
+        std::min(viscous, viscous_step(h, density_[i], particles_.viscosity[i], config_.sph.viscous_number));
   }
   return std::min({config_.sph.cfl * std::min(force, cv), viscous, config_.run.time_step});
 }
@@ -161,7 +161,7 @@ void WcsphSolver<D>::measure_wall_reactions() {
       if (!is_repulsive_wall(particles_.type[j]) || m < 0) continue;
       const Vec<D> r_ij = x[i] - x[j];
       const Vec<D> a =
-          sph::viscous_term<D>(mass_[j], viscosity_[i], density_[i], viscosity_[i], rho0_[j], r_ij,
+          sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[i], rho0_[j], r_ij,
                                u[i] - u[j], kernel_.gradient(r_ij), kernel_.h) +
           wall_.acceleration<D>(r_ij);
       auto& reaction = reactions_[static_cast<std::size_t>(m)];

@@ -45,8 +45,8 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
   update_pressure();
   slip_.set_wall_normals(particles_, geometry.domain, kernel_);
   density_rate_.assign(n, 0.0);
-  viscosity_.assign(n, 0.0);
-  shear_rate_.assign(n, 0.0);
+  particles_.viscosity.assign(n, 0.0);
+  particles_.shear_rate.assign(n, 0.0);
   velocity_gradient_.assign(n, Eigen::Matrix<double, D, D>::Zero());
   acceleration_.assign(n, Vec<D>::Zero());
   courant_term_.assign(n, 0.0);
@@ -226,7 +226,7 @@ void WcsphSolver<D>::step(double until) {
   update_pressure();
   update_wall_pressure();
   check_state();
-  advance_shearing_time(particles_, shear_rate_, config_.materials, clipped.dt);
+  advance_shearing_time(particles_, particles_.shear_rate, config_.materials, clipped.dt);
   dt_ = clipped.dt;
   time_ = clipped.lands ? until : time_ + clipped.dt;
   ++step_;

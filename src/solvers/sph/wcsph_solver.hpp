@@ -59,7 +59,7 @@ class WcsphSolver final : public Stepper<D> {
   std::vector<std::string> warnings() const override;
 
   const std::vector<double>& density() const { return density_; }
-  const std::vector<double>& viscosity() const { return viscosity_; }
+  const std::vector<double>& viscosity() const { return particles_.viscosity; }
   const SphSlipWall<D>& slip_wall() const { return slip_; }
   double smoothing_length() const { return kernel_.h; }
   double sound_speed() const { return config_.sound_speed; }
@@ -91,8 +91,6 @@ class WcsphSolver final : public Stepper<D> {
   std::vector<double> mass_;     // rho0 l0^d
   std::vector<double> density_;  // rho, advanced by (3.4)
   std::vector<double> density_rate_;
-  std::vector<double> viscosity_;
-  std::vector<double> shear_rate_;
   std::vector<Eigen::Matrix<double, D, D>> velocity_gradient_;
   std::vector<Vec<D>> acceleration_;
   std::vector<double> courant_term_;  // max_j |h u_ij.r_ij / r_ij^2| of (3.28)
