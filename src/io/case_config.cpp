@@ -43,6 +43,7 @@ ImpsParams read_mps(CaseReader& r) {
   p.pressure_source = r.choice("mps.pressure_source", "density", {"density", "mixed"}) == "mixed"
                           ? ImpsParams::Source::Mixed
                           : ImpsParams::Source::Density;
+  p.pressure_predictor = r.boolean("mps.pressure_predictor", p.pressure_predictor);
   p.density_relaxation =
       r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);

@@ -18,6 +18,13 @@ struct ImpsParams {
   /// (Tanaka & Masunaga 2010). See pressure_poisson.hpp.
   enum class Source { Density, Mixed };
   Source pressure_source = Source::Density;
+  /// The pressure predictor (`mps.pressure_predictor`; docs/imps.md, "The pressure
+  /// predictor"): the viscosity solve starts from u^n + dt (g + a_P(P^n)), gravity and the last
+  /// step's pressure acceleration, so that it resists the net force; the predictor's pressure
+  /// part is taken out again before the pressure equation, which solves for the whole pressure
+  /// as before. Without it the viscosity solve sees u^n alone and gravity follows it (the
+  /// splitting of SPEC.md's step with stages 3 and 4 swapped).
+  bool pressure_predictor = true;
   /// gamma: the share of the number-density error removed per step.
   double density_relaxation = 1.0;
   /// Set negative pressures to zero before the gradient (the usual MPS guard against tensile

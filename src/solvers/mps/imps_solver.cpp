@@ -55,6 +55,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
   predicted_position_.resize(n);
   predicted_velocity_.resize(n);
   predicted_density_.resize(n);
+  applied_pressure_acceleration_.assign(n, Vec<D>::Zero());
 }
 
 template <int D>
@@ -379,6 +380,34 @@ void ImpsSolver<D>::apply_body_forces() {
   });
 }
 
+/// The pressure predictor, before the viscosity solve: u* = u^n + dt (g + a_P(P^n, r^n)), with
+/// a_P the last pressure's acceleration (3.13) at the current positions. At rest g + a_P ~ 0, so
+/// the viscous solve sees the net force and resists it; without it, the gravity kick of each
+/// step reaches the pressure equation unresisted and the projection turns it into one step of
+/// an inviscid dam-break flow, whose shear the next viscosity solve reads as yielding
+/// (docs/imps.md). remove_last_pressure() takes dt a_P out again after the solve: the pressure
+/// equation solves for the whole pressure, so its error does not accumulate.
+template <int D>
+void ImpsSolver<D>::apply_last_pressure() {
+  const double dt = config_.run.time_step;
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] != ParticleType::Fluid) return;
+    applied_pressure_acceleration_[i] = pressure_acceleration(
+        i, particles_.position, particles_.pressure, density_, ops_, search_.neighbors(i),
+        config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
+    predicted_velocity_[i] += dt * applied_pressure_acceleration_[i];
+  });
+}
+
+template <int D>
+void ImpsSolver<D>::remove_last_pressure() {
+  const double dt = config_.run.time_step;
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] == ParticleType::Fluid)
+      predicted_velocity_[i] -= dt * applied_pressure_acceleration_[i];
+  });
+}
+
 template <int D>
 void ImpsSolver<D>::predict_positions() {
   const double dt = config_.run.time_step;
@@ -438,9 +467,10 @@ void ImpsSolver<D>::correct() {
   const double dt = config_.run.time_step;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] == ParticleType::Fluid) {
-      const Vec<D> a = pressure_acceleration(
-          i, predicted_position_, particles_.pressure, density_, ops_, search_.neighbors(i),
-          config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
+      const Vec<D> a =
+          pressure_acceleration(
+              i, predicted_position_, particles_.pressure, density_, ops_, search_.neighbors(i),
+              config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
       particles_.velocity[i] = predicted_velocity_[i] + dt * a;
       particles_.position[i] = predicted_position_[i] + dt * dt * a;
     } else {
@@ -468,8 +498,15 @@ void ImpsSolver<D>::step() {
   stats_ = StepStats{};
   measure_number_density();
   begin_prediction();
-  solve_viscosity();
-  apply_body_forces();
+  if (config_.mps.pressure_predictor) {  // the viscosity solve resists g + a_P(P^n)
+    apply_body_forces();
+    apply_last_pressure();
+    solve_viscosity();
+    remove_last_pressure();
+  } else {  // viscosity before gravity (docs/imps.md, "Choices and why")
+    solve_viscosity();
+    apply_body_forces();
+  }
   predict_positions();
   solve_pressure();
   correct();

@@ -88,6 +88,8 @@ class ImpsSolver {
   void add_viscosity_gradient_term();                          // mps.viscous_stress = "symmetric"
   void solve_viscosity();                                      // stage 3
   void apply_body_forces();                                    // stage 4
+  void apply_last_pressure();   // mps.pressure_predictor: before stage 3
+  void remove_last_pressure();  // and after it
   void predict_positions();                                    // stage 5
   void solve_pressure();                                       // stage 6
   void correct();                                              // stage 7
@@ -122,6 +124,7 @@ class ImpsSolver {
   std::vector<Vec<D>> predicted_velocity_;  // u**
   std::vector<Vec<D>> shear_velocity_;      // u^n with the walls at their ghost velocities
   std::vector<double> predicted_density_;   // n*
+  std::vector<Vec<D>> applied_pressure_acceleration_;  // a_P(P^n) of the pressure predictor
   std::vector<WallReaction<D>> reactions_;
   double time_ = 0.0;
   long step_ = 0;
