@@ -62,6 +62,7 @@ TEST(LFlowBox, WallsFollowTheLAndTheFluidFillsTheVerticalRoom) {
 struct LFlowResult {
   nlohmann::json summary;
   std::vector<std::pair<double, double>> distance;  ///< flow_distance_m over time
+  std::vector<std::pair<double, double>> speed;     ///< max_speed_m_s over time
 };
 
 /// Series 1 (the stiffest mortar) filled 25 cm, in 2D, with `extra` settings.
@@ -73,7 +74,8 @@ LFlowResult run_series1(const std::string& name, const std::string& extra) {
       scratch);
   EXPECT_EQ(result.code, 0) << result.err;
   return {testing::read_json(scratch / "run" / "summary.json"),
-          testing::read_series(scratch / "run" / "timeseries.csv", "flow_distance_m")};
+          testing::read_series(scratch / "run" / "timeseries.csv", "flow_distance_m"),
+          testing::read_series(scratch / "run" / "timeseries.csv", "max_speed_m_s")};
 }
 
 TEST(LFlowRun, NoSlipStopsAndTheRunEndsThere) {
@@ -102,6 +104,23 @@ TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistance) {
   };
   EXPECT_LT(at(none) + 0.02, at(murata));
   EXPECT_LT(at(murata) + 0.02, at(free));
+}
+
+TEST(LFlowRun, ABlockBelowItsYieldLimitStandsBetweenFrictionlessWalls) {
+  // 10 cm of mortar with tau_y = 2000 Pa against a frictionless wall, on a frictionless floor,
+  // its face free. sigma_zz = -rho g (h - z), sigma_xx = sigma_xz = 0 is in equilibrium, meets
+  // every boundary condition and shears at most rho g h / 2 = 1000 Pa < tau_y: by the lower-bound
+  // theorem the block is rigid. The regularized law lets it creep at about
+  // 1000 Pa / (tau_y beta) = 0.005 1/s (0.6 mm/s at its 12 cm face), and the start from zero
+  // pressure drops it by a few mm: one spacing in 1 s bounds both. Without the pressure
+  // predictor (mps.pressure_predictor) each step's projection makes a dam-break flow of the
+  // gravity kick, whose shear rate the regularized law reads as yielding: 71 mm, still at
+  // 0.06 m/s (docs/imps.md).
+  const auto r = run_series1("block", "--set wall.slip=free --set lflow.fill_height=0.1 "
+                                      "--set material.yield_stress=2000 --set run.end_time=1");
+  EXPECT_LT(r.summary["final_flow_distance_m"].get<double>(), 0.01);
+  for (const auto& [t, v] : r.speed)  // and it has stopped creeping fast: 8x the creep above
+    if (t > 0.5) EXPECT_LT(v, 0.005) << "at t = " << t << " s";
 }
 
 }  // namespace
