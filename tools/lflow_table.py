@@ -61,8 +61,10 @@ for series in args.series.split(","):
                         for s in args.sets:
                             cmd += ["--set", s]
                         print(" ".join(cmd), file=sys.stderr, flush=True)
-                        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+                        # A failed run (exit 3) keeps its last good summary: its row says so.
+                        subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL)
                     s = json.loads(summary_path.read_text())
+                    failed = s.get("status") != "finished"
                     ref = thesis.get(series, {})
                     exp = ref.get("exp_final_distance_m_h25") if height == "25" else None
                     th = ref.get("thesis_numerical_final_distance_m_h25", {}).get(THESIS_KEY.get((method, slip))) \
@@ -71,7 +73,12 @@ for series in args.series.split(","):
                     err = f"{abs(d - exp) / exp * 100:.0f} %" if exp else ""
                     th_err = f"{abs(th - exp) / exp * 100:.0f} %" if exp and th is not None else ""
                     stop = s.get("stop_time_s")
-                    rows.append([f"{series}", f"{height}", method, slip, rheology, f"{d:.3f}",
+                    if failed:
+                        d_text = f"failed at {s['simulated_time_s']:.3f} s"
+                        err = ""
+                    else:
+                        d_text = f"{d:.3f}"
+                    rows.append([f"{series}", f"{height}", method, slip, rheology, d_text,
                                  "-" if stop is None else f"{stop:.2f}",
                                  "yes" if s.get("reached_end") else "no",
                                  f"{exp:.3f}" if exp else "", err,
