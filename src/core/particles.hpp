@@ -47,7 +47,7 @@ struct Particles {
   std::vector<std::int32_t> pressure_source;  ///< whose pressure a particle takes (dummies)
   std::vector<std::uint8_t> free_surface;
   std::vector<std::uint8_t> material;
-  std::vector<std::int32_t> body;  ///< rigid cluster index, -1 when none
+  std::vector<std::int32_t> body;     ///< rigid cluster index, -1 when none
   std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
   std::vector<double> shear_rate;     ///< 1/s, (3.16), as the solver's last viscosity update saw it
   std::vector<double> viscosity;      ///< Pa s, the law's effective viscosity at that shear rate

@@ -18,7 +18,7 @@ namespace freshflow {
 /// Everything a resumed run needs to continue bit for bit and append to the same outputs.
 template <int D>
 struct Checkpoint {
-  SolverState<D> solver;  ///< the method's state (I-MPS or WCSPH)
+  SolverState<D> solver;            ///< the method's state (I-MPS or WCSPH)
   std::vector<std::string> probes;  ///< each probe's save() bytes, in the case's probe order
   RunSummary summary;               ///< wall_time_s: the wall time of the run up to here
   OutputsState outputs;
@@ -27,7 +27,8 @@ struct Checkpoint {
 
 /// The header's magic and format version; a file with either different is not read.
 inline constexpr char kCheckpointMagic[8] = {'F', 'F', 'L', 'O', 'W', 'C', 'K', 'P'};
-inline constexpr std::uint32_t kCheckpointVersion = 4;  // 2: WCSPH density, step minimum; 3: shearing time; 4: shear rate, viscosity
+inline constexpr std::uint32_t kCheckpointVersion =
+    4;  // 2: WCSPH density, step minimum; 3: shearing time; 4: shear rate, viscosity
 
 /// The file's bytes: header (magic, version, dimension, particle count, step, time, payload
 /// size, FNV-1a of the payload), then the payload. `c` is not changed (for_each_field is

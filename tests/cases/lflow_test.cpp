@@ -116,8 +116,9 @@ TEST(LFlowRun, ABlockBelowItsYieldLimitStandsBetweenFrictionlessWalls) {
   // predictor (mps.pressure_predictor) each step's projection makes a dam-break flow of the
   // gravity kick, whose shear rate the regularized law reads as yielding: 71 mm, still at
   // 0.06 m/s (docs/imps.md).
-  const auto r = run_series1("block", "--set wall.slip=free --set lflow.fill_height=0.1 "
-                                      "--set material.yield_stress=2000 --set run.end_time=1");
+  const auto r = run_series1("block",
+                             "--set wall.slip=free --set lflow.fill_height=0.1 "
+                             "--set material.yield_stress=2000 --set run.end_time=1");
   EXPECT_LT(r.summary["final_flow_distance_m"].get<double>(), 0.01);
   for (const auto& [t, v] : r.speed)  // and it has stopped creeping fast: 8x the creep above
     if (t > 0.5) EXPECT_LT(v, 0.005) << "at t = " << t << " s";

@@ -185,7 +185,8 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
           for_each_index(particles_.size(), [&](std::size_t i) {
             if (particles_.material[i] == m)
               particles_.viscosity[i] = effective_viscosity(
-                  law, {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
+                  law,
+                  {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
           });
         },
         config_.materials[m].rheology);
@@ -331,8 +332,11 @@ void ImpsSolver<D>::solve_viscosity() {
   if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
     add_viscosity_gradient_term();
   stats_.viscosity_iterations = 0;
+  // What each Picard iteration solves from: u^n, or u* with the pressure predictor's load.
+  std::vector<Vec<D>> start_velocity;
+  if (config_.mps.picard_iterations > 1) start_velocity = predicted_velocity_;
   for (int k = 0; k < config_.mps.picard_iterations; ++k) {
-    if (k > 0) {  // Picard: the viscosity of the last u**, then solve again from u^n
+    if (k > 0) {  // Picard: the viscosity of the last u**, then solve again from the start
       const auto previous = particles_.viscosity;
       update_viscosity(predicted_velocity_);
       double change = 0.0;
@@ -341,8 +345,7 @@ void ImpsSolver<D>::solve_viscosity() {
           change = std::max(change, std::abs(particles_.viscosity[i] - previous[i]) / previous[i]);
       if (change < config_.mps.picard_tolerance) break;
       for_each_index(particles_.size(), [&](std::size_t i) {
-        if (particles_.type[i] == ParticleType::Fluid)
-          predicted_velocity_[i] = particles_.velocity[i];
+        if (particles_.type[i] == ParticleType::Fluid) predicted_velocity_[i] = start_velocity[i];
       });
       if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Symmetric)
         add_viscosity_gradient_term();
@@ -467,10 +470,9 @@ void ImpsSolver<D>::correct() {
   const double dt = config_.run.time_step;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (particles_.type[i] == ParticleType::Fluid) {
-      const Vec<D> a =
-          pressure_acceleration(
-              i, predicted_position_, particles_.pressure, density_, ops_, search_.neighbors(i),
-              config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
+      const Vec<D> a = pressure_acceleration(
+          i, predicted_position_, particles_.pressure, density_, ops_, search_.neighbors(i),
+          config_.mps.corrected_pressure_gradient && !particles_.free_surface[i]);
       particles_.velocity[i] = predicted_velocity_[i] + dt * a;
       particles_.position[i] = predicted_position_[i] + dt * dt * a;
     } else {
@@ -511,7 +513,8 @@ void ImpsSolver<D>::step() {
   solve_pressure();
   correct();
   check_state();
-  advance_shearing_time(particles_, particles_.shear_rate, config_.materials, config_.run.time_step);
+  advance_shearing_time(particles_, particles_.shear_rate, config_.materials,
+                        config_.run.time_step);
   time_ += config_.run.time_step;
   ++step_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

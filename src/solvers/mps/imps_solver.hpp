@@ -90,9 +90,9 @@ class ImpsSolver {
   void apply_body_forces();                                    // stage 4
   void apply_last_pressure();   // mps.pressure_predictor: before stage 3
   void remove_last_pressure();  // and after it
-  void predict_positions();                                    // stage 5
-  void solve_pressure();                                       // stage 6
-  void correct();                                              // stage 7
+  void predict_positions();     // stage 5
+  void solve_pressure();        // stage 6
+  void correct();               // stage 7
   void check_state() const;
   void set_particle_constants();  // density_, needs_neighbors_ from type and material
   /// Throws RunError: what, in which step (and its times), which particle and where it is

@@ -80,7 +80,8 @@ void WcsphSolver<D>::rates() {
           for_each_index(particles_.size(), [&](std::size_t i) {
             if (particles_.material[i] != m || !is_fluid(type[i])) return;
             const double mu = effective_viscosity(
-                law, {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
+                law,
+                {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
             particles_.viscosity[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
           });
         },
@@ -107,13 +108,13 @@ void WcsphSolver<D>::accelerations() {
       const Vec<D> grad = kernel_.gradient(r_ij);
       if (fluid) {
         a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
-        a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[j], density_[j],
-                                  r_ij, u_ij, grad, h);
+        a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                  particles_.viscosity[j], density_[j], r_ij, u_ij, grad, h);
       } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
                 // viscosity, and Monaghan's repulsion
         if (slipping.empty() || !slipping[j]) {
-          a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[i], rho0_[j],
-                                    r_ij, u_ij, grad, h);
+          a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                    particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
           a += wall_.acceleration<D>(r_ij);
         } else {  // a slipping wall: the part along the wall of its pressure term, its
                   // smooth repulsion below, its traction in advance() (slip_wall.hpp)
@@ -140,8 +141,8 @@ double WcsphSolver<D>::adaptive_step() const {
     const double c = eos_[particles_.material[i]].sound_speed(density_[i]);
     force = std::min(force, force_step(h, acceleration_[i].norm()));
     cv = std::min(cv, courant_viscous_step(h, c, courant_term_[i]));
-    viscous =
-        std::min(viscous, viscous_step(h, density_[i], particles_.viscosity[i], config_.sph.viscous_number));
+    viscous = std::min(
+        viscous, viscous_step(h, density_[i], particles_.viscosity[i], config_.sph.viscous_number));
   }
   return std::min({config_.sph.cfl * std::min(force, cv), viscous, config_.run.time_step});
 }
@@ -160,10 +161,10 @@ void WcsphSolver<D>::measure_wall_reactions() {
       const int m = particles_.wall_motion[j];
       if (!is_repulsive_wall(particles_.type[j]) || m < 0) continue;
       const Vec<D> r_ij = x[i] - x[j];
-      const Vec<D> a =
-          sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i], particles_.viscosity[i], rho0_[j], r_ij,
-                               u[i] - u[j], kernel_.gradient(r_ij), kernel_.h) +
-          wall_.acceleration<D>(r_ij);
+      const Vec<D> a = sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                            particles_.viscosity[i], rho0_[j], r_ij, u[i] - u[j],
+                                            kernel_.gradient(r_ij), kernel_.h) +
+                       wall_.acceleration<D>(r_ij);
       auto& reaction = reactions_[static_cast<std::size_t>(m)];
       const Vec<D> f = -mass_[i] * a;
       reaction.force += f;
