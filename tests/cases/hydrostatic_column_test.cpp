@@ -36,10 +36,13 @@ TEST(HydrostaticColumn, TwoDimensional) {
   EXPECT_LT(summary["max_drift_spacings"].get<double>(), 0.1);
 }
 
-TEST(HydrostaticColumn, ThreeDimensionalPressure) {
-  // The 3D drift criterion is not met yet (docs/imps.md, "Known limits"); tests/slow checks it.
+TEST(HydrostaticColumn, ThreeDimensional) {
+  // With the pressure predictor (docs/imps.md): 0.052 spacing; without it the box's top edges
+  // drift 0.33 in 2 s.
   ScratchDir scratch("hydrostatic_3d");
-  expect_hydrostatic_pressure(run_column("--set run.dimension=3", scratch));
+  const auto summary = run_column("--set run.dimension=3", scratch);
+  expect_hydrostatic_pressure(summary);
+  EXPECT_LT(summary["max_drift_spacings"].get<double>(), 0.1);
 }
 
 TEST(HydrostaticColumn, ResultDoesNotDependOnTheThreadCount) {
