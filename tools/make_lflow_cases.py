@@ -31,7 +31,7 @@ TEMPLATE = """\
 method = "imps"
 dimension = 3
 spacing = {spacing}           # m, Table 3.4
-time_step = {time_step}         # s, I-MPS (Table 3.4); WCSPH's adaptive step stays below it
+time_step = {time_step}         # s, {time_step_note}; WCSPH's adaptive step stays below it
 end_time = 10.0           # s; the experiments stop within 3.0-6.5 s
 output_interval = 0.1     # s
 
@@ -62,6 +62,24 @@ kind = "lflow"
 fill_height = {fill}      # m
 """
 
+def step_divisor(series, height_cm):
+    """How much finer than the thesis's 1 ms a case steps (docs/lflow.md, Known limits): at 75 cm
+    the fast layer sliding over Murata's walls at the vertical room's foot loses a particle
+    through the floor at 1 ms (2D: 0.11-0.17 s, with or without the pressure predictor), and
+    series 3, the most fluid, splashes against the end wall at 0.77 s at 0.5 ms with the
+    predictor; 0.5 and 0.25 ms run."""
+    if height_cm < 75:
+        return 1
+    return 4 if series == "3" else 2
+
+
+def step_note(series, height_cm):
+    divisor = step_divisor(series, height_cm)
+    if divisor == 1:
+        return "I-MPS (Table 3.4)"
+    return f"I-MPS, 1/{divisor} of Table 3.4's 1 ms (docs/lflow.md, Known limits)"
+
+
 for number, s in lflow["series"].items():
     for fill in lflow["fill_heights_m"]:
         height_cm = round(fill * 100)
@@ -72,7 +90,9 @@ for number, s in lflow["series"].items():
         text = TEMPLATE.format(
             series=number, w_c=s["w_c"], flow_table=s["flow_table_mm"], height_cm=height_cm,
             exp_distance=f"{s['exp_final_distance_m_h25']} m", exp_stop=exp_stop,
-            spacing=lflow["particle_spacing_m"], time_step=lflow["imps_time_step_s"],
+            spacing=lflow["particle_spacing_m"],
+            time_step=lflow["imps_time_step_s"] / step_divisor(number, height_cm),
+            time_step_note=step_note(number, height_cm),
             density=s["density"], mu_b=s["bingham"]["plastic_viscosity"],
             tau_b=s["bingham"]["yield_stress"], alpha=s["murata_bsr"]["alpha_pa_s_per_m"],
             A=s["murata_bsr"]["A_pa"], fill=fill, **s["vgm"])
