@@ -34,8 +34,6 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
   particles_.reorder(cell_order(search_, particles_.position));
   const std::size_t n = particles_.size();
   set_particle_constants();
-  particles_.viscosity.assign(n, 0.0);
-  particles_.shear_rate.assign(n, 0.0);
   shear_velocity_.assign(n, Vec<D>::Zero());
   pressure_offset_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {

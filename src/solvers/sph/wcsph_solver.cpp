@@ -45,8 +45,6 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
   update_pressure();
   slip_.set_wall_normals(particles_, geometry.domain, kernel_);
   density_rate_.assign(n, 0.0);
-  particles_.viscosity.assign(n, 0.0);
-  particles_.shear_rate.assign(n, 0.0);
   velocity_gradient_.assign(n, Eigen::Matrix<double, D, D>::Zero());
   acceleration_.assign(n, Vec<D>::Zero());
   courant_term_.assign(n, 0.0);
