@@ -65,17 +65,22 @@ struct LFlowResult {
   std::vector<std::pair<double, double>> speed;     ///< max_speed_m_s over time
 };
 
-/// Series 1 (the stiffest mortar) filled 25 cm, in 2D, with `extra` settings.
-LFlowResult run_series1(const std::string& name, const std::string& extra) {
+/// Series `series` filled 25 cm, in 2D, with `extra` settings.
+LFlowResult run_series(int series, const std::string& name, const std::string& extra) {
   ScratchDir scratch("lflow_" + name);
   const auto result = testing::run_freshflow(
-      "run " + testing::source_path("cases/thesis/lflow_s1_h25.toml") +
+      "run " + testing::source_path("cases/thesis/lflow_s" + std::to_string(series) + "_h25.toml") +
           " --set run.dimension=2 --threads 1 --out " + (scratch / "run").string() + " " + extra,
       scratch);
   EXPECT_EQ(result.code, 0) << result.err;
   return {testing::read_json(scratch / "run" / "summary.json"),
           testing::read_series(scratch / "run" / "timeseries.csv", "flow_distance_m"),
           testing::read_series(scratch / "run" / "timeseries.csv", "max_speed_m_s")};
+}
+
+/// Series 1, the stiffest mortar.
+LFlowResult run_series1(const std::string& name, const std::string& extra) {
+  return run_series(1, name, extra);
 }
 
 TEST(LFlowRun, NoSlipStopsAndTheRunEndsThere) {
@@ -121,7 +126,27 @@ TEST(LFlowRun, ABlockBelowItsYieldLimitStandsBetweenFrictionlessWalls) {
                              "--set material.yield_stress=2000 --set run.end_time=1");
   EXPECT_LT(r.summary["final_flow_distance_m"].get<double>(), 0.01);
   for (const auto& [t, v] : r.speed)  // and it has stopped creeping fast: 8x the creep above
-    if (t > 0.5) EXPECT_LT(v, 0.005) << "at t = " << t << " s";
+    if (t > 0.5) {
+      EXPECT_LT(v, 0.005) << "at t = " << t << " s";
+    }
+}
+
+TEST(LFlowRun, WcsphHoldsTheBoxsCornersWithSlippingWalls) {
+  // WCSPH with Murata's or frictionless walls: one normal per particle pushed the particles at
+  // the gate's top corner into the wall at the first step (296 m/s after it, out of the box at
+  // 0.87 ms). With the corners' pair forces (solvers/sph/slip_wall.hpp) the first 50 ms must be
+  // a collapse under gravity: no particle faster than free fall over the whole drop could make
+  // it, sqrt(2 g H) = 2.2 m/s for the 25 cm fill, and the density within the 0.5 % that
+  // (3.31)'s sound speed allows, with some margin for the splash.
+  for (const std::string slip : {"murata", "free"}) {
+    const auto r = run_series(2, "wcsph_corners_" + slip,
+                              "--set run.method=wcsph --set run.end_time=0.05 --set wall.slip=" + slip);
+    ASSERT_EQ(r.summary["status"], "finished") << slip;
+    for (const auto& [t, v] : r.speed) EXPECT_LT(v, 2.2) << slip << " at t = " << t << " s";
+    EXPECT_GT(r.summary["density_ratio_min"].get<double>(), 0.99) << slip;
+    EXPECT_LT(r.summary["density_ratio_max"].get<double>(), 1.01) << slip;
+    EXPECT_GT(r.distance.back().second, 0.0) << slip << ": the mortar must leave the gate";
+  }
 }
 
 }  // namespace

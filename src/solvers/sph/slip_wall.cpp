@@ -20,6 +20,7 @@ template <int D>
 void SphSlipWall<D>::set_wall_normals(const Particles<D>& p, const Box<D>& domain,
                                       const CubicSpline<D>& kernel) {
   wall_normal_.assign(p.size(), Vec<D>::Zero());
+  corner_wall_.assign(p.size(), 0);
   if (!active()) return;
   if (slipping_.size() != p.size()) mark(p);
   NeighborSearch<D> walls(domain, kernel.support());
@@ -34,6 +35,8 @@ void SphSlipWall<D>::set_wall_normals(const Particles<D>& p, const Box<D>& domai
     }
     const Eigen::SelfAdjointEigenSolver<Mat> eigen(spread);
     wall_normal_[j] = eigen.eigenvectors().col(0);  // the smallest eigenvalue's
+    // An edge or a corner: the wall spreads alike in two directions, no normal stands out.
+    corner_wall_[j] = eigen.eigenvalues()[0] > kCornerSpread * eigen.eigenvalues()[1];
   });
 }
 
@@ -60,24 +63,41 @@ void SphSlipWall<D>::update(const Particles<D>& p, const NeighborSearch<D>& neig
   };
   if (wall_normal_.size() != n) throw std::logic_error("SphSlipWall: set_wall_normals first");
   normal_.assign(n, Vec<D>::Zero());
+  in_corner_.assign(n, 0);
   for_each_index(n, [&](std::size_t i) {
     if (p.type[i] != ParticleType::Fluid) return;
     Vec<D> sum = Vec<D>::Zero();
+    bool corner = false;
     for (auto j : neighbors.neighbors(i)) {
       if (!slipping_[j]) continue;
+      if (corner_wall_[j]) {
+        corner = true;
+        continue;
+      }
       const Vec<D> r = p.position[i] - p.position[j];
       const double w = kernel.value(r.norm());
       sum += r.dot(wall_normal_[j]) >= 0.0 ? w * wall_normal_[j] : -w * wall_normal_[j];
     }
     if (sum.norm() > 0.0) normal_[i] = sum.normalized();
+    for (auto j : neighbors.neighbors(i))  // walls of more than one direction around i
+      if (slipping_[j] && !corner_wall_[j] &&
+          std::abs(wall_normal_[j].dot(normal_[i])) < kCornerCosine)
+        corner = true;
+    in_corner_[i] = corner;
   });
   share_ = slip_wall_shares(p, neighbors, slipping_, normal_, area_per_particle_, part);
   for_each_index(n, [&](std::size_t i) {
+    if (in_corner_[i]) {  // Monaghan's own pair forces: no single wall to slide along
+      for (auto j : neighbors.neighbors(i))
+        if (slipping_[j] && p.wall_layer[j] == 0)
+          repulsion_[i] += repulsion.acceleration<D>(p.position[i] - p.position[j]);
+    }
     if (normal_[i].isZero()) return;
     depth_[i] = slip_wall_depth(p, neighbors, slipping_, i, normal_[i], spacing);
     const auto s = sliding<D>(p.velocity[i], normal_[i], depth_[i], gradient[i] * normal_[i]);
     correction_[i] = s.correction;
     rate_[i] = share_[i] * slip_.traction_coefficient(s.at_wall().norm()) / (density[i] * spacing);
+    if (in_corner_[i]) return;
     double weight = 0.0, distance = 0.0;  // y_i, weighted along the wall by P_j
     for (auto j : neighbors.neighbors(i)) {
       if (!slipping_[j] || p.wall_layer[j] != 0) continue;

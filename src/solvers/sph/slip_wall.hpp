@@ -47,6 +47,15 @@
 // the repulsion (with it the fill's acoustic mode grew again, +-1.3 kPa at the piston), and
 // the smooth repulsion holds the fluid off the wall.
 //
+// Corners. At an edge or a corner of the wall (a wall particle whose neighbours spread alike in
+// two directions, so that no normal stands out) and wherever walls of directions more than 45
+// degrees apart are within 2h of a fluid particle, one normal n_i cannot hold the particle off
+// every wall: in the L-box's corners the mean normal is tilted and the smooth repulsion pushed
+// a particle into the wall at the first step. There the particle feels Monaghan's own pair
+// force from each first-layer wall particle (the corrugation matters little where nothing
+// slides far), and each face particle's pressure term keeps its part along that particle's own
+// plane, (I - n_j n_j^T) f_ij; edge and corner particles, which have no plane, give none.
+//
 // Time integration, semi-implicit: the drag r_i = f_i k_eff / (rho_i l0) (1/s) acts on the
 // particle's own new tangential velocity, with k_eff lagged from u^n,
 //   u_t^{n+1} = (u_t^* + dt r_i c_i) / (1 + dt r_i),   u^* = u^n + dt a_i (every other force),
@@ -107,12 +116,23 @@ class SphSlipWall {
   const std::vector<Vec<D>>& repulsion() const { return repulsion_; }
   /// Per particle: r_i = f_i k_eff / (rho_i l0), 1/s.
   const std::vector<double>& drag_rate() const { return rate_; }
+  /// Per fluid particle: 1 where walls of more than one direction are within 2h (above, "Corners").
+  const std::vector<std::uint8_t>& in_corner() const { return in_corner_; }
+  /// Per wall particle: its own normal n_j (up to sign), and 1 for an edge or corner particle.
+  const std::vector<Vec<D>>& wall_normal() const { return wall_normal_; }
+  const std::vector<std::uint8_t>& corner_wall() const { return corner_wall_; }
+
+  /// A wall particle is an edge or corner where the smallest two eigenvalues of its spread
+  /// differ by less than this ratio (a flat row: 0; a right-angled corner of the lattice: 1).
+  static constexpr double kCornerSpread = 0.9;
+  /// Walls whose normals differ by more than 45 degrees around one particle make a corner.
+  static constexpr double kCornerCosine = 0.5;
 
  private:
   WallSlip slip_;
   double area_per_particle_ = 1.0;
   double spacing_ = 0.0;
-  std::vector<std::uint8_t> slipping_;
+  std::vector<std::uint8_t> slipping_, corner_wall_, in_corner_;
   std::vector<double> share_, rate_, depth_;
   std::vector<Vec<D>> wall_normal_, normal_, correction_, repulsion_;
 };

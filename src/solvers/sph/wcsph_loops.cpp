@@ -63,14 +63,8 @@ void WcsphSolver<D>::rates() {
       flux -= volume * u_ij * grad.transpose();
     }
     density_rate_[i] = drho;
-    const double scale = moment.trace();
-    Mat g = Mat::Zero();
-    if (scale > 0.0)
-      g = std::abs(moment.determinant()) < 1e-6 * std::pow(scale / D, D)
-              ? flux
-              : Mat(flux * moment.inverse());
-    velocity_gradient_[i] = g;
-    particles_.shear_rate[i] = freshflow::shear_rate<D>(g);
+    velocity_gradient_[i] = flux * sph::resolved_inverse<D>(moment);
+    particles_.shear_rate[i] = freshflow::shear_rate<D>(velocity_gradient_[i]);
   });
   const double cap = config_.sph.viscosity_cap;
   for (std::size_t m = 0; m < config_.materials.size(); ++m)
@@ -118,9 +112,13 @@ void WcsphSolver<D>::accelerations() {
           a += wall_.acceleration<D>(r_ij);
         } else {  // a slipping wall: the part along the wall of its pressure term, its
                   // smooth repulsion below, its traction in advance() (slip_wall.hpp)
-          const Vec<D> f = sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], rho0_[j], grad);
-          const Vec<D>& n = slip_.normal()[i];
-          a += f - f.dot(n) * n;
+          const bool corner = slip_.in_corner()[i];
+          if (!corner || !slip_.corner_wall()[j]) {
+            const Vec<D> f =
+                sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], rho0_[j], grad);
+            const Vec<D>& n = corner ? slip_.wall_normal()[j] : slip_.normal()[i];
+            a += f - f.dot(n) * n;
+          }
         }
       }
       const double r2 = r_ij.squaredNorm() + 0.01 * h * h;

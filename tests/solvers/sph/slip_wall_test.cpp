@@ -3,7 +3,8 @@
 // missing flux normalised per wall particle: they must sum to one wall area per wall column,
 // the drag must be the slip law over the particle's mass, the semi-implicit update must give
 // (u + dt r c)/(1 + dt r) along the wall and leave the normal velocity alone, and a moving wall
-// must not slip.
+// must not slip. At the L-box's corners, where no single normal holds a particle off every
+// wall, the corner wall particles are found and the repulsion is Monaghan's pair force.
 
 #include "solvers/sph/slip_wall.hpp"
 
@@ -11,6 +12,8 @@
 
 #include <cmath>
 
+#include "cases/lflow.hpp"
+#include "cases/pipe.hpp"
 #include "support/slip_laws.hpp"
 
 namespace freshflow {
@@ -178,6 +181,85 @@ TYPED_TEST(SphSlipWallTest, MovingWallsDoNotSlip) {
     EXPECT_EQ(wall.slipping()[i], 0);
     EXPECT_EQ(wall.drag_rate()[i], 0.0);
     EXPECT_EQ(u[i], h.particles.velocity[i]);
+  }
+}
+
+/// The L-box of the thesis in 2D (one wall layer, as WCSPH builds it) with its slipping walls.
+struct SlippingLBox {
+  CaseParticles<2> built = build_lflow<2>(LFlowParams{}, kSpacing, 1);
+  CubicSpline<2> kernel{1.2 * kSpacing};
+  SphSlipWall<2> wall{tribological(), 1.0};
+  SlippingLBox() { wall.set_wall_normals(built.particles, built.domain, kernel); }
+};
+
+TEST(SphSlipWallCorners, TheLBoxsFourCornersAndNothingElseAreCornerParticles) {
+  // The spread of a straight row has one zero eigenvalue; at a right-angled corner of the
+  // lattice the two are equal. The box has three inner corners (the vertical room's foot, the
+  // horizontal room's two far ones) and one re-entrant corner (the gate's top).
+  SlippingLBox box;
+  std::vector<Vec<2>> corners;
+  const auto& q = box.built.particles;
+  for (std::size_t j = 0; j < q.size(); ++j)
+    if (box.wall.corner_wall()[j]) corners.push_back(q.position[j]);
+  const double h = 0.5 * kSpacing;
+  const std::vector<Vec<2>> expected = {{-h, -h}, {0.72 + h, -h}, {0.12 + h, 0.08 + h},
+                                        {0.72 + h, 0.08 + h}};
+  ASSERT_EQ(corners.size(), expected.size());
+  for (const auto& e : expected) {
+    bool found = false;
+    for (const auto& c : corners) found = found || (c - e).norm() < 1e-9;
+    EXPECT_TRUE(found) << "no corner particle at " << e.transpose();
+  }
+}
+
+TEST(SphSlipWallCorners, AParticlePushedIntoACornerIsPushedBackOutOfIt) {
+  // The fluid particle in the vertical room's foot at its lattice place (l0/2, l0/2) sits at r0
+  // from both walls: no force. Moved 0.3 l0 toward the corner along the diagonal, it must be
+  // pushed back along it, by both walls alike; and moved toward the gate's top corner from
+  // below (where the mean normal of the ceiling and the vertical wall is tilted, the case
+  // that failed at the first step), pushed away from that corner.
+  SlippingLBox box;
+  auto& q = box.built.particles;
+  const RepulsiveWall repulsion{12.26, kSpacing};
+  auto push = [&](const Vec<2>& from, const Vec<2>& to) {
+    std::size_t moved = q.size();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.type[i] == ParticleType::Fluid && (q.position[i] - from).norm() < 1e-9) moved = i;
+    EXPECT_LT(moved, q.size());
+    auto particles = q;
+    particles.position[moved] = to;
+    NeighborSearch<2> search(box.built.domain, box.kernel.support());
+    search.build(particles.position, std::vector<std::uint8_t>(particles.size(), 1));
+    std::vector<double> density(particles.size(), 2000.0);
+    std::vector<Eigen::Matrix2d> gradient(particles.size(), Eigen::Matrix2d::Zero());
+    box.wall.update(particles, search, box.kernel, repulsion, kSpacing, density, gradient);
+    EXPECT_TRUE(box.wall.in_corner()[moved]);
+    return Vec<2>(box.wall.repulsion()[moved]);
+  };
+  const Vec<2> foot(0.5 * kSpacing, 0.5 * kSpacing);
+  EXPECT_NEAR(push(foot, foot).norm(), 0.0, 1e-9);
+  const Vec<2> in = push(foot, foot - Vec<2>(0.3, 0.3) * kSpacing);
+  EXPECT_GT(in[0], 0.0);
+  EXPECT_NEAR(in[0], in[1], 1e-9 * in.norm());
+  // Below the gate's top (0.12, 0.08): the fluid particle at (0.115, 0.075), moved up-right.
+  const Vec<2> gate_top(0.12, 0.08);
+  const Vec<2> below(0.115, 0.075);
+  const Vec<2> moved = below + Vec<2>(0.3, 0.3) * kSpacing;
+  const Vec<2> out = push(below, moved);
+  EXPECT_LT(out.dot(gate_top - moved), 0.0) << out.transpose();
+}
+
+TEST(SphSlipWallCorners, ALatticeCirclePipeHasNoCorners) {
+  // The 3D pipe's wall is a lattice circle: its staircase must keep the smooth repulsion that
+  // the pipe's results rest on (docs/wcsph.md), at 10 and 5 mm.
+  for (double l0 : {0.01, 0.005}) {
+    PipeParams p;
+    auto built = build_pipe<3>(p, 0.01, l0, 1);
+    CubicSpline<3> kernel{1.2 * l0};
+    SphSlipWall<3> wall{tribological(), built.wall_area_per_particle};
+    wall.set_wall_normals(built.particles, built.domain, kernel);
+    for (std::size_t j = 0; j < built.particles.size(); ++j)
+      EXPECT_FALSE(wall.corner_wall()[j]) << "at " << built.particles.position[j].transpose();
   }
 }
 

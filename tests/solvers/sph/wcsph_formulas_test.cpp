@@ -1,9 +1,12 @@
 // The WCSPH formulas: the Tait EOS (3.9) and (3.31), the time-step formulas (3.26)-(3.28) with
-// the viscous limit and the clipping to an event, and the viscous term (3.6) on a lattice.
+// the viscous limit and the clipping to an event, the viscous term (3.6) on a lattice, and the
+// gradient correction's inverse on a lattice and on a single row of particles.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <vector>
 
 #include "solvers/sph/cubic_spline.hpp"
 #include "solvers/sph/sph_operators.hpp"
@@ -93,6 +96,41 @@ TEST(PressureTerm, UniformPressureExertsNoForceInside) {
       }
   EXPECT_NEAR(a[0], 0.0, 1e-9);
   EXPECT_NEAR(a[1], g, 0.02 * g);
+}
+
+/// G = F M^-1 at the origin from neighbours at `offsets` (multiples of dx) for u = A x.
+Eigen::Matrix2d corrected_gradient(const std::vector<Vec<2>>& offsets, const Eigen::Matrix2d& A) {
+  const double dx = 0.01;
+  const CubicSpline<2> w(1.2 * dx);
+  Eigen::Matrix2d moment = Eigen::Matrix2d::Zero(), flux = Eigen::Matrix2d::Zero();
+  for (const Vec<2>& k : offsets) {
+    const Vec<2> r_ij = -dx * k;  // x_i = 0, x_j = dx k
+    const Vec<2> grad = w.gradient(r_ij);
+    moment -= dx * dx * r_ij * grad.transpose();
+    flux -= dx * dx * (A * r_ij) * grad.transpose();  // u_i - u_j = A r_ij
+  }
+  return flux * sph::resolved_inverse<2>(moment);
+}
+
+TEST(GradientCorrection, ExactForALinearFieldOnALatticeAndAlongARow) {
+  Eigen::Matrix2d A;
+  A << 0.3, -1.2, 2.0, 0.7;
+  std::vector<Vec<2>> lattice, half, row;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      if (i == 0 && j == 0) continue;
+      lattice.emplace_back(i, j);
+      if (j >= 0) half.emplace_back(i, j);  // a free surface: one side missing
+    }
+  for (int j = -3; j <= 3; ++j)
+    if (j != 0) row.emplace_back(0.0, j + 1e-3 * j * j);  // a strand, a hair off straight
+  EXPECT_NEAR((corrected_gradient(lattice, A) - A).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((corrected_gradient(half, A) - A).norm(), 0.0, 1e-9);
+  // Along a row only d/dy is resolved: G = A e_y e_y^T, the gradient across it zero instead of
+  // the strand's tiny x offsets amplified (M's smallest eigenvalue is 1e-6 of its largest).
+  Eigen::Matrix2d along = Eigen::Matrix2d::Zero();
+  along.col(1) = A.col(1);
+  EXPECT_NEAR((corrected_gradient(row, A) - along).norm(), 0.0, 1e-3 * A.norm());
 }
 
 }  // namespace
