@@ -62,7 +62,8 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
   in.sound_speed = c0;
   probes.push_back(make_applicability_probe<D>(assess_applicability(in)));
   return std::make_unique<WcsphSolver<D>>(
-      WcsphConfig{run, config.sph, {config.material}, c0, config.wall}, std::move(particles));
+      WcsphConfig{run, config.sph, {config.material}, c0, config.wall, config.viscosity_solver},
+      std::move(particles));
 }
 
 template std::unique_ptr<Stepper<2>> make_stepper(const io::CaseConfig&, const RunParams&,

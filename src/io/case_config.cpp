@@ -78,6 +78,8 @@ SphParams read_sph(CaseReader& r) {
   p.wall_p1 = r.real("sph.wall_exponent_near", p.wall_p1, Limits::above_up_to(1.0, 100.0), "");
   p.wall_p2 = r.real("sph.wall_exponent_far", p.wall_p2, Limits::above_up_to(0.0, p.wall_p1), "");
   p.viscosity_cap = r.real("sph.viscosity_cap", p.viscosity_cap, Limits::non_negative(), "Pa s");
+  p.implicit_viscosity =
+      r.choice("sph.viscous_integration", "explicit", {"explicit", "implicit"}) == "implicit";
   return p;
 }
 
@@ -347,14 +349,24 @@ CaseConfig read_case(CaseReader& reader) {
   c.wall = read_wall(reader);
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);
-  // Implicit ghosts make the viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
-  const bool symmetric_viscosity = c.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Lagged;
+  // Implicit ghosts make the I-MPS viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
+  // WCSPH's implicit viscosity is symmetric (implicit_viscous_step.hpp).
+  const bool symmetric_viscosity =
+      c.run.method == "wcsph" || c.mps.no_slip_ghosts == ImpsParams::NoSlipGhosts::Lagged;
   c.viscosity_solver =
       read_solver(reader, "solver.viscosity", symmetric_viscosity ? "cg" : "bicgstab");
   if (!symmetric_viscosity && c.viscosity_solver.method == linalg::KrylovMethod::ConjugateGradient)
     throw InputError("solver.viscosity.method",
                      "cg needs a symmetric matrix; mps.no_slip_ghosts = \"implicit\" makes it "
                      "nonsymmetric (use bicgstab)");
+  if (c.sph.implicit_viscosity && c.run.method == "wcsph" &&
+      (c.viscosity_solver.method != linalg::KrylovMethod::ConjugateGradient ||
+       c.viscosity_solver.preconditioner == linalg::Preconditioner::IncompleteLu ||
+       c.viscosity_solver.preconditioner == linalg::Preconditioner::Amg))
+    throw InputError("solver.viscosity",
+                     "WCSPH's implicit viscosity (sph.viscous_integration = \"implicit\") is "
+                     "solved by conjugate gradients with a Jacobi preconditioner or none: set "
+                     "solver.viscosity.method = \"cg\" and .preconditioner = \"jacobi\" or \"none\"");
   c.mps.picard_iterations =
       static_cast<int>(reader.integer("solver.viscosity.picard_iterations", 1, 1, 100));
   c.mps.picard_tolerance = reader.real("solver.viscosity.picard_tolerance", c.mps.picard_tolerance,

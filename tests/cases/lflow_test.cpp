@@ -149,5 +149,20 @@ TEST(LFlowRun, WcsphHoldsTheBoxsCornersWithSlippingWalls) {
   }
 }
 
+TEST(LFlowRun, WcsphImplicitViscosityFollowsTheExplicitStepAtTheCflStep) {
+  // Series 2 (plateau mu_b + tau_b beta = 29 700 Pa s) with Murata's walls for 0.1 s: the
+  // explicit viscous term needs dt <= 0.125 h^2 rho / mu = 1.2e-6 s on the plateau, the implicit
+  // one runs at the CFL step of (3.26)-(3.28) (about 5e-5 s). The collapse must be the same
+  // within 2 mm (a fifth of a spacing; measured 0.8 mm) and take at least ten times fewer steps.
+  const std::string until = "--set run.method=wcsph --set run.end_time=0.1 ";
+  const auto explicit_run = run_series(2, "wcsph_explicit", until);
+  const auto implicit_run =
+      run_series(2, "wcsph_implicit", until + "--set sph.viscous_integration=implicit");
+  EXPECT_NEAR(implicit_run.distance.back().second, explicit_run.distance.back().second, 0.002);
+  EXPECT_GT(explicit_run.distance.back().second, 0.02);  // it has flowed out of the gate
+  EXPECT_GT(implicit_run.summary["time_step_s"].get<double>(),
+            10.0 * explicit_run.summary["time_step_s"].get<double>());
+}
+
 }  // namespace
 }  // namespace freshflow

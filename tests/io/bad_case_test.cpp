@@ -154,6 +154,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"smoothing_length_too_large", "sph.smoothing_length=2.5", "sph.smoothing_length"},
         BadCase{"tait_gamma_one", "sph.gamma=1", "sph.gamma"},
         BadCase{"tait_gamma_below_one", "sph.gamma=0.5", "sph.gamma"},
+        BadCase{"unknown_viscous_integration", "sph.viscous_integration=semi",
+                "sph.viscous_integration"},
+        BadCase{"implicit_wcsph_viscosity_by_bicgstab",
+                "[run]\nmethod = \"wcsph\"\nspacing = 0.01\ntime_step = 0.002\nend_time = 0.01\n"
+                "[material]\ndensity = 1000.0\nplastic_viscosity = 1.0\n[geometry]\n"
+                "kind = \"column\"\n[column]\nwidth = 0.06\nheight = 0.1\n[sph]\n"
+                "viscous_integration = \"implicit\"\n[solver.viscosity]\nmethod = \"bicgstab\"\n",
+                "solver.viscosity"},
         BadCase{"vgm_angle_above_right", vgm_case("kappa = 1.9\ntheta_f = 1.7\n" + kVgmRest),
                 "material.vgm.theta_f"},
         BadCase{"vgm_negative_angle", vgm_case("kappa = 1.9\ntheta_f = -0.1\n" + kVgmRest),

@@ -30,14 +30,21 @@ Vec<D> pressure_term(double m_j, double p_i, double rho_i, double p_j, double rh
 /// 2 mu/rho^2 sum_j m_j (r.grad W / r^2) u_ij, the Laplacian's second-moment form, exact for a
 /// quadratic field on a full lattice. (3.6) as printed carries 4 mu_i mu_j/((mu_i + mu_j)
 /// (rho_i + rho_j)) and lacks the factor 4/(rho_i + rho_j): its units are not an acceleration's.
+/// Its coefficient k_ij (<= 0, 1/s), the term being k_ij u_ij; k_ij / m_j is symmetric in i, j.
+template <int D>
+double viscous_coefficient(double m_j, double mu_i, double rho_i, double mu_j, double rho_j,
+                           const Vec<D>& r_ij, const Vec<D>& grad_w, double h) {
+  const double mu_sum = mu_i + mu_j;
+  if (mu_sum <= 0.0) return 0.0;
+  const double rho_sum = rho_i + rho_j;
+  const double coefficient = 16.0 * mu_i * mu_j / (mu_sum * rho_sum * rho_sum);
+  return m_j * coefficient * r_ij.dot(grad_w) / (r_ij.squaredNorm() + 0.01 * h * h);
+}
+
 template <int D>
 Vec<D> viscous_term(double m_j, double mu_i, double rho_i, double mu_j, double rho_j,
                     const Vec<D>& r_ij, const Vec<D>& u_ij, const Vec<D>& grad_w, double h) {
-  const double mu_sum = mu_i + mu_j;
-  if (mu_sum <= 0.0) return Vec<D>::Zero();
-  const double rho_sum = rho_i + rho_j;
-  const double coefficient = 16.0 * mu_i * mu_j / (mu_sum * rho_sum * rho_sum);
-  return (m_j * coefficient * r_ij.dot(grad_w) / (r_ij.squaredNorm() + 0.01 * h * h)) * u_ij;
+  return viscous_coefficient<D>(m_j, mu_i, rho_i, mu_j, rho_j, r_ij, grad_w, h) * u_ij;
 }
 
 /// The inverse of the gradient correction's moment M = sum_j V_j (x_j - x_i) grad W^T, which is

@@ -28,6 +28,9 @@ struct SphParams {
   /// Largest effective viscosity (Pa s, `sph.viscosity_cap`; 0: no cap). It caps only the
   /// regularized yield part: a particle's viscosity is min(mu_eff, max(cap, mu_plastic)).
   double viscosity_cap = 0.0;
+  /// The viscous term (3.6) explicit, as the thesis's step (3.26)-(3.28) plus the viscous limit,
+  /// or implicit, with no viscous limit (`sph.viscous_integration`; implicit_viscous_step.hpp).
+  bool implicit_viscosity = false;
 };
 
 }  // namespace freshflow

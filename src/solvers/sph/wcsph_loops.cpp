@@ -90,6 +90,7 @@ void WcsphSolver<D>::accelerations() {
   const auto& type = particles_.type;
   const auto& slipping = slip_.slipping();
   const double h = kernel_.h;
+  const bool explicit_viscosity = !config_.sph.implicit_viscosity;  // else in advance()
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!is_fluid(type[i])) return;
     Vec<D> a = gravity_;
@@ -102,13 +103,15 @@ void WcsphSolver<D>::accelerations() {
       const Vec<D> grad = kernel_.gradient(r_ij);
       if (fluid) {
         a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
-        a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                  particles_.viscosity[j], density_[j], r_ij, u_ij, grad, h);
+        if (explicit_viscosity)
+          a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                    particles_.viscosity[j], density_[j], r_ij, u_ij, grad, h);
       } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
                 // viscosity, and Monaghan's repulsion
         if (slipping.empty() || !slipping[j]) {
-          a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                    particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
+          if (explicit_viscosity)
+            a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                      particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
           a += wall_.acceleration<D>(r_ij);
         } else {  // a slipping wall: the part along the wall of its pressure term, its
                   // smooth repulsion below, its traction in advance() (slip_wall.hpp)
@@ -139,8 +142,9 @@ double WcsphSolver<D>::adaptive_step() const {
     const double c = eos_[particles_.material[i]].sound_speed(density_[i]);
     force = std::min(force, force_step(h, acceleration_[i].norm()));
     cv = std::min(cv, courant_viscous_step(h, c, courant_term_[i]));
-    viscous = std::min(
-        viscous, viscous_step(h, density_[i], particles_.viscosity[i], config_.sph.viscous_number));
+    if (!config_.sph.implicit_viscosity)
+      viscous = std::min(viscous, viscous_step(h, density_[i], particles_.viscosity[i],
+                                               config_.sph.viscous_number));
   }
   return std::min({config_.sph.cfl * std::min(force, cv), viscous, config_.run.time_step});
 }

@@ -148,11 +148,29 @@ void WcsphSolver<D>::update_pressure() {
   });
 }
 
+/// The implicit viscous step on u* (implicit_viscous_step.hpp): walls take rho0 as in (3.6).
+template <int D>
+void WcsphSolver<D>::solve_viscosity(double dt) {
+  std::vector<double> density = density_;
+  for (std::size_t j = 0; j < density.size(); ++j)
+    if (!is_fluid(particles_.type[j])) density[j] = rho0_[j];
+  const auto report = implicit_viscosity_.solve(
+      particles_, search_, kernel_, {mass_, density, particles_.viscosity, slip_.slipping()}, dt,
+      config_.viscosity_solver, particles_.velocity);
+  stats_.viscosity_iterations = report.iterations;
+  if (!report.converged)
+    throw RunError(fmt::format(
+        "the implicit viscosity solve did not converge at step {} (t = {:.6g} s): relative "
+        "residual {:.3g} after {} iterations (solver.viscosity.tolerance, .max_iterations)",
+        step_ + 1, time_, report.relative_residual, report.iterations));
+}
+
 template <int D>
 void WcsphSolver<D>::advance(double dt) {
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (is_fluid(particles_.type[i])) particles_.velocity[i] += dt * acceleration_[i];
   });
+  if (config_.sph.implicit_viscosity) solve_viscosity(dt);
   slip_.apply(dt, particles_, particles_.velocity);
   for_each_index(particles_.size(), [&](std::size_t i) {
     const auto t = particles_.type[i];

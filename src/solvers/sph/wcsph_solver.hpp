@@ -10,8 +10,10 @@
 //      wall's traction from the slip law (slip_wall.hpp, semi-implicit in stage 7);
 //   6. the step: (3.26)-(3.28) with the viscous limit and `run.time_step` as upper bound,
 //      clipped to land on the driver's next event;
-//   7. symplectic Euler: u += dt a, the slip walls' drag on u, x += dt u, rho += dt drho/dt;
-//      walls follow their motion; wall particles take a pressure for the outputs.
+//   7. symplectic Euler: u += dt a (with `sph.viscous_integration = "implicit"` the viscous
+//      term is left out of stage 5 and solved here, implicit_viscous_step.hpp), the slip walls'
+//      drag on u, x += dt u, rho += dt drho/dt; walls follow their motion; wall particles take
+//      a pressure for the outputs.
 // Walls are one layer of repulsive particles (the builders' first layer; the method builds
 // no dummy layers). docs/wcsph.md has the choices and the results.
 
@@ -23,7 +25,9 @@
 #include "core/run_params.hpp"
 #include "models/material.hpp"
 #include "models/walls/wall_slip.hpp"
+#include "linalg/sparse_solver.hpp"
 #include "solvers/sph/cubic_spline.hpp"
+#include "solvers/sph/implicit_viscous_step.hpp"
 #include "solvers/sph/repulsive_wall.hpp"
 #include "solvers/sph/slip_wall.hpp"
 #include "solvers/sph/sph_params.hpp"
@@ -38,6 +42,7 @@ struct WcsphConfig {
   std::vector<Material> materials;
   double sound_speed = 0.0;  ///< c0 (m/s), resolved (sph.sound_speed or thesis (3.31))
   WallSlip wall_slip;        ///< the fixed walls' slip law (`wall.*`)
+  linalg::SparseSolverParams viscosity_solver;  ///< `solver.viscosity.*`, implicit viscosity only
 };
 
 template <int D>
@@ -74,6 +79,7 @@ class WcsphSolver final : public Stepper<D> {
   double adaptive_step() const;  // stage 6, before clipping
   void measure_wall_reactions();
   void advance(double dt);  // stage 7
+  void solve_viscosity(double dt);  // stage 7, sph.viscous_integration = "implicit"
   void check_state() const;
   void set_particle_constants();
   [[noreturn]] void fail(const std::string& what, std::size_t particle) const;
@@ -84,6 +90,7 @@ class WcsphSolver final : public Stepper<D> {
   CubicSpline<D> kernel_;
   RepulsiveWall wall_;
   SphSlipWall<D> slip_;
+  SphImplicitViscosity<D> implicit_viscosity_;
   NeighborSearch<D> search_;
   Vec<D> gravity_;
   std::vector<TaitEos> eos_;     // per material
