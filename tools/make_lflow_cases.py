@@ -55,6 +55,10 @@ slip = "murata"
 viscous_constant = {alpha}  # alpha, Pa s/m, Table 3.3
 slip_yield_stress = {A}     # A, Pa, Table 3.3
 
+[sph]                     # read with run.method = "wcsph"
+viscous_integration = "implicit"  # the thesis's CFL step (3.26)-(3.28); "explicit" adds the
+                          # viscous limit, 40x shorter on the Bingham plateau (docs/wcsph.md)
+
 [geometry]
 kind = "lflow"
 

@@ -155,7 +155,8 @@ TEST(LFlowRun, WcsphImplicitViscosityFollowsTheExplicitStepAtTheCflStep) {
   // one runs at the CFL step of (3.26)-(3.28) (about 5e-5 s). The collapse must be the same
   // within 2 mm (a fifth of a spacing; measured 0.8 mm) and take at least ten times fewer steps.
   const std::string until = "--set run.method=wcsph --set run.end_time=0.1 ";
-  const auto explicit_run = run_series(2, "wcsph_explicit", until);
+  const auto explicit_run =
+      run_series(2, "wcsph_explicit", until + "--set sph.viscous_integration=explicit");
   const auto implicit_run =
       run_series(2, "wcsph_implicit", until + "--set sph.viscous_integration=implicit");
   EXPECT_NEAR(implicit_run.distance.back().second, explicit_run.distance.back().second, 0.002);
