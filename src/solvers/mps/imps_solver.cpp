@@ -493,6 +493,35 @@ void ImpsSolver<D>::check_state() const {
 }
 
 template <int D>
+std::size_t ImpsSolver<D>::count_fluid_inside_walls() const {
+  const double l0 = config_.run.spacing;
+  std::vector<std::uint8_t> inside(particles_.size(), 0);
+  for_each_index(particles_.size(), [&](std::size_t i) {
+    if (particles_.type[i] != ParticleType::Fluid) return;
+    for (auto j : search_.neighbors(i))
+      if (particles_.type[j] == ParticleType::DummyWall &&
+          (particles_.position[i] - particles_.position[j]).squaredNorm() < l0 * l0) {
+        inside[i] = 1;
+        return;
+      }
+  });
+  std::size_t count = 0;
+  for (auto v : inside) count += v;
+  return count;
+}
+
+template <int D>
+std::vector<std::string> ImpsSolver<D>::warnings() const {
+  if (inside_walls_since_ < 0.0) return {};
+  return {fmt::format(
+      "{} fluid particle(s) went inside a wall (past its first layer, within one spacing of a "
+      "dummy wall particle), the first at t = {:.4g} s: the flow near them is not to be trusted, "
+      "and a stop rule on the largest speed may read their motion (docs/imps.md, \"Known "
+      "limits\")",
+      inside_walls_max_, inside_walls_since_)};
+}
+
+template <int D>
 void ImpsSolver<D>::step() {
   const auto start = std::chrono::steady_clock::now();
   stats_ = StepStats{};
@@ -514,6 +543,10 @@ void ImpsSolver<D>::step() {
   advance_shearing_time(particles_, particles_.shear_rate, config_.materials,
                         config_.run.time_step);
   time_ += config_.run.time_step;
+  if (const std::size_t inside = count_fluid_inside_walls(); inside > 0) {
+    if (inside_walls_since_ < 0.0) inside_walls_since_ = time_;
+    inside_walls_max_ = std::max(inside_walls_max_, inside);
+  }
   ++step_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     stats_.free_surface_particles += particles_.free_surface[i];

@@ -78,6 +78,8 @@ class ImpsSolver {
   const std::vector<double>& shear_rate() const { return particles_.shear_rate; }
   /// The slip walls' drag of the last step (empty shares when no wall slips).
   const WallFriction<D>& wall_friction() const { return friction_; }
+  /// Fluid particles that went inside a wall (count_fluid_inside_walls), as a warning.
+  std::vector<std::string> warnings() const;
 
  private:
   void find_neighbors(const std::vector<Vec<D>>& x, const char* stage);
@@ -94,6 +96,10 @@ class ImpsSolver {
   void solve_pressure();        // stage 6
   void correct();               // stage 7
   void check_state() const;
+  /// Fluid particles closer than one spacing to a dummy wall particle (wall layer >= 1): past
+  /// the first layer's plane, inside the wall. Legitimately the nearest dummy is 1.5 l0 away
+  /// or more (2 l0 below a fluid particle at its lattice place).
+  std::size_t count_fluid_inside_walls() const;
   void set_particle_constants();  // density_, needs_neighbors_ from type and material
   /// Throws RunError: what, in which step (and its times), which particle and where it is
   /// (`which` says how the particle was chosen: "particle", "fastest particle"), then `hint`.
@@ -130,6 +136,8 @@ class ImpsSolver {
   long step_ = 0;
   WallGhosts<D> ghosts_;  // the no-slip walls' velocities as a map of the fluid's
   StepStats stats_;
+  std::size_t inside_walls_max_ = 0;  // the most fluid particles inside walls at once
+  double inside_walls_since_ = -1.0;  // when the first one was found (s); < 0: never
 };
 
 }  // namespace freshflow
