@@ -60,12 +60,14 @@ int main(int argc, char** argv) {
   }
   const auto imps = run(file, "imps", simulated, threads, sets);
   const auto wcsph = run(file, "wcsph", simulated, threads, sets);
-  fmt::print("{:<7} {:>9} {:>7} {:>11} {:>9} {:>14}\n", "method", "particles", "steps", "mean dt s",
-             "wall s", "wall s / sim s");
+  fmt::print("{:<7} {:>9} {:>8} {:>11} {:>7} {:>9} {:>14}\n", "method", "particles", "steps",
+             "mean dt s", "sim s", "wall s", "wall s / sim s");
   for (const auto& [name, m] : {std::pair{"imps", imps}, std::pair{"wcsph", wcsph}})
-    fmt::print("{:<7} {:>9} {:>7} {:>11.3g} {:>9.2f} {:>14.1f}\n", name, m.particles, m.steps,
-               m.mean_step, m.wall, m.wall / m.simulated);
+    fmt::print("{:<7} {:>9} {:>8} {:>11.3g} {:>7.3f} {:>9.2f} {:>14.1f}\n", name, m.particles,
+               m.steps, m.mean_step, m.simulated, m.wall, m.wall / m.simulated);
   fmt::print("WCSPH / I-MPS wall time per simulated second: {:.2f}\n",
              (wcsph.wall / wcsph.simulated) / (imps.wall / imps.simulated));
+  // A run that stops (the L-flow's stop rule) may end before --simulated: the whole runs too.
+  fmt::print("WCSPH / I-MPS wall time of the whole runs: {:.2f}\n", wcsph.wall / imps.wall);
   return 0;
 }
