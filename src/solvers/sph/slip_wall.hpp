@@ -48,7 +48,7 @@
 // the smooth repulsion holds the fluid off the wall.
 //
 // Corners. At an edge or a corner of the wall (a wall particle whose neighbours spread alike in
-// two directions, so that no normal stands out) and wherever walls of directions more than 45
+// two directions, so that no normal stands out) and wherever walls of directions more than 60
 // degrees apart are within 2h of a fluid particle, one normal n_i cannot hold the particle off
 // every wall: in the L-box's corners the mean normal is tilted and the smooth repulsion pushed
 // a particle into the wall at the first step. There the particle feels Monaghan's own pair
@@ -122,10 +122,12 @@ class SphSlipWall {
   const std::vector<Vec<D>>& wall_normal() const { return wall_normal_; }
   const std::vector<std::uint8_t>& corner_wall() const { return corner_wall_; }
 
-  /// A wall particle is an edge or corner where the smallest two eigenvalues of its spread
-  /// differ by less than this ratio (a flat row: 0; a right-angled corner of the lattice: 1).
+  /// A wall particle is an edge or corner where the smallest eigenvalue of its spread is more
+  /// than this fraction of the next (a flat row: 0; a right-angled corner of the lattice: 1;
+  /// 0.5 flagged 1024 particles of the 3D lattice-circle pipe at 5 mm, 0.9 none).
   static constexpr double kCornerSpread = 0.9;
-  /// Walls whose normals differ by more than 45 degrees around one particle make a corner.
+  /// Walls whose normals differ by more than 60 degrees around one particle make a corner (45
+  /// put 240 of the 3D pipe's 2400 fluid particles at 10 mm in corners; the L-box's are 90).
   static constexpr double kCornerCosine = 0.5;
 
  private:
