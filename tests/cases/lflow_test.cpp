@@ -78,6 +78,12 @@ LFlowResult run_series(int series, const std::string& name, const std::string& e
           testing::read_series(scratch / "run" / "timeseries.csv", "max_speed_m_s")};
 }
 
+/// The flow distance at time t; a run that stopped earlier ended there, with its last distance.
+double distance_at(const LFlowResult& r, double t) {
+  return r.distance.back().first < t - 1e-6 ? r.distance.back().second
+                                            : testing::at_time(r.distance, t - 1e-6);
+}
+
 /// Series 1, the stiffest mortar.
 LFlowResult run_series1(const std::string& name, const std::string& extra) {
   return run_series(1, name, extra);
@@ -102,13 +108,19 @@ TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistance) {
   const auto none = run_series1("order_none", until + "--set wall.slip=none");
   const auto murata = run_series1("order_murata", until);
   const auto free = run_series1("order_free", until + "--set wall.slip=free");
-  // A run that stopped earlier ended there: its distance is then its last one.
-  auto at = [](const LFlowResult& r) {
-    return r.distance.back().first < 1.5 - 1e-6 ? r.distance.back().second
-                                                : testing::at_time(r.distance, 1.5 - 1e-6);
-  };
-  EXPECT_LT(at(none) + 0.02, at(murata));
-  EXPECT_LT(at(murata) + 0.02, at(free));
+  EXPECT_LT(distance_at(none, 1.5) + 0.02, distance_at(murata, 1.5));
+  EXPECT_LT(distance_at(murata, 1.5) + 0.02, distance_at(free, 1.5));
+}
+
+TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistanceUnderWcsphToo) {
+  // The same order under WCSPH (its corners held, its viscosity implicit as in the case files),
+  // at 1 s, apart by more than a spacing (measured: 0.001 / 0.108 / 0.132 m).
+  const std::string until = "--set run.method=wcsph --set run.end_time=1.0 ";
+  const auto none = run_series1("wcsph_order_none", until + "--set wall.slip=none");
+  const auto murata = run_series1("wcsph_order_murata", until);
+  const auto free = run_series1("wcsph_order_free", until + "--set wall.slip=free");
+  EXPECT_LT(distance_at(none, 1.0) + 0.01, distance_at(murata, 1.0));
+  EXPECT_LT(distance_at(murata, 1.0) + 0.01, distance_at(free, 1.0));
 }
 
 TEST(LFlowRun, ABlockBelowItsYieldLimitStandsBetweenFrictionlessWalls) {
