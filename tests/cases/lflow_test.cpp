@@ -4,6 +4,7 @@
 
 #include "cases/lflow.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,27 +101,29 @@ TEST(LFlowRun, NoSlipStopsAndTheRunEndsThere) {
   EXPECT_FALSE(s["reached_end"].get<bool>());
 }
 
+/// Series 1 until `t` between no-slip, Murata's and frictionless walls (with `extra` settings):
+/// the flow distances must grow in that order, each by more than `margin`.
+void expect_walls_order(const std::string& name, const std::string& extra, double t,
+                        double margin) {
+  const std::string until = extra + fmt::format(" --set run.end_time={} ", t);
+  const auto none = run_series1(name + "_none", until + "--set wall.slip=none");
+  const auto murata = run_series1(name + "_murata", until);
+  const auto free = run_series1(name + "_free", until + "--set wall.slip=free");
+  EXPECT_LT(distance_at(none, t) + margin, distance_at(murata, t));
+  EXPECT_LT(distance_at(murata, t) + margin, distance_at(free, t));
+}
+
 TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistance) {
   // At 1.5 s: between no-slip walls the mortar shears at the walls with its yield stress
   // (1112.6 Pa), with Murata's slip it slides at 7.1 Pa + 1315.7 Pa s/m V, and between
   // frictionless walls nothing holds it: the distance must grow in that order.
-  const std::string until = "--set run.end_time=1.5 ";
-  const auto none = run_series1("order_none", until + "--set wall.slip=none");
-  const auto murata = run_series1("order_murata", until);
-  const auto free = run_series1("order_free", until + "--set wall.slip=free");
-  EXPECT_LT(distance_at(none, 1.5) + 0.02, distance_at(murata, 1.5));
-  EXPECT_LT(distance_at(murata, 1.5) + 0.02, distance_at(free, 1.5));
+  expect_walls_order("order", "", 1.5, 0.02);
 }
 
 TEST(LFlowRun, TheWallsResistanceOrdersTheFlowDistanceUnderWcsphToo) {
   // The same order under WCSPH (its corners held, its viscosity implicit as in the case files),
   // at 1 s, apart by more than a spacing (measured: 0.001 / 0.108 / 0.132 m).
-  const std::string until = "--set run.method=wcsph --set run.end_time=1.0 ";
-  const auto none = run_series1("wcsph_order_none", until + "--set wall.slip=none");
-  const auto murata = run_series1("wcsph_order_murata", until);
-  const auto free = run_series1("wcsph_order_free", until + "--set wall.slip=free");
-  EXPECT_LT(distance_at(none, 1.0) + 0.01, distance_at(murata, 1.0));
-  EXPECT_LT(distance_at(murata, 1.0) + 0.01, distance_at(free, 1.0));
+  expect_walls_order("wcsph_order", "--set run.method=wcsph", 1.0, 0.01);
 }
 
 TEST(LFlowRun, ABlockBelowItsYieldLimitStandsBetweenFrictionlessWalls) {
