@@ -20,8 +20,8 @@
 #include <string_view>
 #include <vector>
 
+#include "config/case_config.hpp"
 #include "core/errors.hpp"
-#include "io/case_config.hpp"
 #include "io/case_reader.hpp"
 
 namespace {
@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     auto reader = io::CaseReader::from_text(text, "fuzz.toml");
     for (const auto& assignment : set_lines(text)) reader.set_override(assignment);
-    io::read_case(reader);
+    config::read_case(reader);
     resolved = reader.resolved_text();
   } catch (const InputError&) {
     return 0;  // bad input, named: exit code 2 in `freshflow run`
@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The case was accepted: its resolved form must be accepted too, and resolve to itself.
   try {
     auto again = io::CaseReader::from_text(resolved, "case.toml");
-    io::read_case(again);
+    config::read_case(again);
     if (again.resolved_text() != resolved)
       finding("the resolved case does not read back to itself",
               resolved + "\n--- read back as ---\n" + again.resolved_text());

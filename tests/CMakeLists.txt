@@ -26,3 +26,14 @@ if(SLOW_TEST_SOURCES)
   gtest_discover_tests(freshflow_slow_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS slow TIMEOUT 3600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()
+
+# The house: the include layer order (docs/architecture.md) and the source format, checked on
+# every test run; the layer check must also catch a deliberately wrong include (its fixture).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+                             --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_reject_wrong_includes
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+                 --root ${CMAKE_CURRENT_SOURCE_DIR}/tools/layers_fixture
+                 --expect src/core/upward.hpp:3 --expect src/cases/geometry.hpp:3)
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

@@ -77,9 +77,8 @@ void RegularizedCouetteTheory::tabulate(double torque) {
   omega_.assign(static_cast<std::size_t>(intervals_) + 1, 0.0);
   for (int k = intervals_ - 1; k >= 0; --k) {  // midpoint rule from R2 inwards
     const double r = r1 + (k + 0.5) * h;
-    omega_[static_cast<std::size_t>(k)] =
-        omega_[static_cast<std::size_t>(k) + 1] +
-        h * rate(torque / (2.0 * std::numbers::pi * r * r)) / r;
+    omega_[static_cast<std::size_t>(k)] = omega_[static_cast<std::size_t>(k) + 1] +
+                                          h * rate(torque / (2.0 * std::numbers::pi * r * r)) / r;
   }
 }
 

@@ -40,11 +40,11 @@ class CouetteTheory {
   double yield_radius_ = 0.0;
 };
 
-/// Steady Couette flow of the regularized Bingham law (3.17), tau = mu_b g + tau_b (1 - e^{-beta g}),
-/// what the simulation solves (the ideal law is its beta -> infinity limit): the shear stress is
-/// again T/(2 pi r^2); g(r) solves tau(g) = T/(2 pi r^2) (monotone, bisection), and
-/// w(r) = integral_r^R2 g(s)/s ds (outer cylinder at rest), T from w(R1) = omega1. No plug: the
-/// fluid outside r_y creeps at g ~ tau/(mu_b + tau_b beta). Tabulated on a fine radial grid.
+/// Steady Couette flow of the regularized Bingham law (3.17), tau = mu_b g + tau_b (1 - e^{-beta
+/// g}), what the simulation solves (the ideal law is its beta -> infinity limit): the shear stress
+/// is again T/(2 pi r^2); g(r) solves tau(g) = T/(2 pi r^2) (monotone, bisection), and w(r) =
+/// integral_r^R2 g(s)/s ds (outer cylinder at rest), T from w(R1) = omega1. No plug: the fluid
+/// outside r_y creeps at g ~ tau/(mu_b + tau_b beta). Tabulated on a fine radial grid.
 class RegularizedCouetteTheory {
  public:
   explicit RegularizedCouetteTheory(const CouetteCell& cell, int intervals = 4000);

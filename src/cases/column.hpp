@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "analysis/probe.hpp"
-#include "cases/case_particles.hpp"
 #include "cases/container.hpp"
+#include "solvers/case_particles.hpp"
 
 namespace freshflow {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "cases/case_particles.hpp"
 #include "core/neighbor_search.hpp"
 #include "core/particles.hpp"
+#include "solvers/case_particles.hpp"
 
 namespace freshflow {
 

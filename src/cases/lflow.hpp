@@ -17,7 +17,7 @@
 #include <memory>
 
 #include "analysis/probe.hpp"
-#include "cases/case_particles.hpp"
+#include "solvers/case_particles.hpp"
 
 namespace freshflow {
 

@@ -21,7 +21,7 @@
 
 #include "analysis/pipe_theory.hpp"
 #include "analysis/probe.hpp"
-#include "cases/case_particles.hpp"
+#include "solvers/case_particles.hpp"
 
 namespace freshflow {
 

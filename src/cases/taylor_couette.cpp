@@ -10,8 +10,8 @@
 #include "cases/container.hpp"
 #include "core/neighbor_search.hpp"
 #include "io/atomic_file.hpp"
-#include "solvers/mps/mps_operators.hpp"
-#include "solvers/mps/shear_rate.hpp"
+#include "models/kernels/lattice_sums.hpp"
+#include "solvers/corrected_gradient.hpp"
 
 namespace freshflow {
 namespace {
@@ -38,10 +38,12 @@ void add_ring(Particles<D>& particles, double radius, double spacing, double z,
 /// the symmetric part of the corrected velocity gradient (shear_rate.hpp) and mu the case's
 /// rheology at that shear rate, tau_rtheta = e_r . tau . e_theta.
 template <int D>
-double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsOperators<D>& ops,
-                           const NeighborSearch<D>& search, const Rheology& law,
-                           const std::vector<std::uint8_t>& lids) {
-  const auto grad = velocity_gradient(i, p.position, p.velocity, ops, search.neighbors(i), &lids);
+double shear_stress_torque(std::size_t i, const Particles<D>& p, const MpsKernel& kernel,
+                           double plain_coefficient, const NeighborSearch<D>& search,
+                           const Rheology& law, const std::vector<std::uint8_t>& lids) {
+  const auto grad = corrected_velocity_gradient<D>(
+      i, p.position, p.velocity, search.neighbors(i), [&](double r) { return kernel.weight(r); },
+      plain_coefficient, &lids);
   const Eigen::Matrix<double, D, D> rate = 0.5 * (grad + grad.transpose());
   const double mu =
       effective_viscosity(law, {shear_rate<D>(grad), p.pressure[i], p.shearing_time[i]});
@@ -189,11 +191,11 @@ class TaylorCouetteProbe final : public Probe<D> {
   /// holds fluid only, i.e. more than re from both walls; torque_ is their mean. In the
   /// averaging window the mean and the per-bin values are accumulated.
   void measure_torque(const Particles<D>& p, bool averaging) {
-    if (!ops_) {
-      ops_.emplace(spacing_, stress_.number_density_radius * spacing_,
-                   stress_.laplacian_radius * spacing_);
+    if (!search_) {
+      kernel_ = MpsKernel{stress_.number_density_radius * spacing_};
+      plain_coefficient_ = D / lattice_number_density<D>(spacing_, kernel_);
       Box<D> box = bounding_box(p, 2.0 * spacing_);
-      search_.emplace(box, ops_->kernel().re);
+      search_.emplace(box, kernel_.re);
     }
     std::vector<std::uint8_t> needs(p.size(), 0), lids(p.size(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -215,7 +217,8 @@ class TaylorCouetteProbe final : public Probe<D> {
       const int k = static_cast<int>(std::floor((r - params_.inner_radius) / spacing_));
       const bool interior = r > params_.inner_radius + margin && r < params_.outer_radius - margin;
       if (!interior && !averaging) continue;
-      const double t = shear_stress_torque(i, p, *ops_, *search_, stress_.rheology, lids);
+      const double t =
+          shear_stress_torque(i, p, kernel_, plain_coefficient_, *search_, stress_.rheology, lids);
       if (interior) sum += t, ++count;
       if (averaging && k >= 0 && k < bins)
         torque_bin_r_[k] += r, torque_bin_sum_[k] += t, torque_bin_count_[k] += 1.0;
@@ -229,7 +232,8 @@ class TaylorCouetteProbe final : public Probe<D> {
   CouetteCell cell_;
   CouetteTheory theory_;
   TaylorCouetteStress stress_;
-  std::optional<MpsOperators<D>> ops_;
+  MpsKernel kernel_{0.0};           // the stress stencil: MPS weight of radius re (3.3)
+  double plain_coefficient_ = 0.0;  // d/n0, for a stencil too thin to invert
   std::optional<NeighborSearch<D>> search_;
   double spacing_ = 0.0;
   double torque_ = 0.0, torque_sum_ = 0.0, outer_torque_ = 0.0;

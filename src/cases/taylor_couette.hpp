@@ -12,8 +12,8 @@
 
 #include "analysis/couette_theory.hpp"
 #include "analysis/probe.hpp"
-#include "cases/case_particles.hpp"
 #include "models/rheology/rheology.hpp"
+#include "solvers/case_particles.hpp"
 
 namespace freshflow {
 
@@ -31,11 +31,11 @@ template <int D>
 CaseParticles<D> build_taylor_couette(const TaylorCouetteParams& p, double spacing, int layers);
 
 /// What the probe needs to measure the fluid's shear stress: the rheology law (the effective
-/// viscosity at the measured shear rate) and the MPS radii in spacings (the gradient stencil).
+/// viscosity at the measured shear rate) and the radius of the gradient stencil in spacings
+/// (the MPS number-density radius, whichever method runs).
 struct TaylorCouetteStress {
   Rheology rheology;
   double number_density_radius = 2.1;
-  double laplacian_radius = 4.1;
 };
 
 /// Profile (binned one spacing wide), its relative L2 error, the driving torque per length on

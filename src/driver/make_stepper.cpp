@@ -3,22 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/applicability_probe.hpp"
 #include "cases/container.hpp"
 #include "core/errors.hpp"
 #include "solvers/mps/imps_stepper.hpp"
-#include "solvers/sph/applicability.hpp"
 #include "solvers/sph/tait_eos.hpp"
 #include "solvers/sph/wcsph_solver.hpp"
 
 namespace freshflow {
 
-int wall_layers_for_method(const io::CaseConfig& config) {
+int wall_layers_for_method(const config::CaseConfig& config) {
   if (config.run.method == "wcsph") return 1;
   return wall_layers_for(std::max({config.mps.number_density_radius, config.mps.laplacian_radius,
                                    config.mps.pressure_laplacian_radius}));
 }
 
-double characteristic_length(const io::CaseConfig& config) {
+double characteristic_length(const config::CaseConfig& config) {
   if (const auto* column = std::get_if<ColumnParams>(&config.geometry)) return column->height;
   if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) return dam->column_height;
   if (const auto* pipe = std::get_if<PipeParams>(&config.geometry)) return pipe->fill_length;
@@ -26,7 +26,7 @@ double characteristic_length(const io::CaseConfig& config) {
   return 0.0;
 }
 
-double wcsph_sound_speed(const io::CaseConfig& config, double gravity) {
+double wcsph_sound_speed(const config::CaseConfig& config, double gravity) {
   if (config.sph.sound_speed > 0.0) return config.sph.sound_speed;
   const double length = characteristic_length(config);
   if (gravity > 0.0 && length > 0.0) return thesis_sound_speed(gravity, length);
@@ -41,7 +41,7 @@ double wcsph_sound_speed(const io::CaseConfig& config, double gravity) {
 }
 
 template <int D>
-std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const RunParams& run,
+std::unique_ptr<Stepper<D>> make_stepper(const config::CaseConfig& config, const RunParams& run,
                                          CaseParticles<D> particles,
                                          std::vector<std::unique_ptr<Probe<D>>>& probes) {
   if (config.run.method != "wcsph")
@@ -66,10 +66,10 @@ std::unique_ptr<Stepper<D>> make_stepper(const io::CaseConfig& config, const Run
       std::move(particles));
 }
 
-template std::unique_ptr<Stepper<2>> make_stepper(const io::CaseConfig&, const RunParams&,
+template std::unique_ptr<Stepper<2>> make_stepper(const config::CaseConfig&, const RunParams&,
                                                   CaseParticles<2>,
                                                   std::vector<std::unique_ptr<Probe<2>>>&);
-template std::unique_ptr<Stepper<3>> make_stepper(const io::CaseConfig&, const RunParams&,
+template std::unique_ptr<Stepper<3>> make_stepper(const config::CaseConfig&, const RunParams&,
                                                   CaseParticles<3>,
                                                   std::vector<std::unique_ptr<Probe<3>>>&);
 

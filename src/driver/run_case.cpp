@@ -15,6 +15,7 @@
 #include "cases/lflow.hpp"
 #include "cases/pipe.hpp"
 #include "cases/taylor_couette.hpp"
+#include "config/case_config.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "driver/checkpoint.hpp"
@@ -22,7 +23,6 @@
 #include "driver/make_stepper.hpp"
 #include "driver/run_outputs.hpp"
 #include "driver/run_schedule.hpp"
-#include "io/case_config.hpp"
 
 namespace freshflow {
 namespace fs = std::filesystem;
@@ -45,7 +45,7 @@ CouetteCell couette_cell(const TaylorCouetteParams& p, const Material& m) {
 
 /// The exact theory's description of the simulated pipe.
 template <int D>
-PipeCell pipe_cell(const PipeParams& p, const io::CaseConfig& config) {
+PipeCell pipe_cell(const PipeParams& p, const config::CaseConfig& config) {
   PipeCell cell;
   cell.dimension = D;
   cell.radius = simulated_pipe_radius<D>(p, config.run.spacing);
@@ -63,7 +63,7 @@ PipeCell pipe_cell(const PipeParams& p, const io::CaseConfig& config) {
 }
 
 template <int D>
-BuiltCase<D> build_case(const io::CaseConfig& config) {
+BuiltCase<D> build_case(const config::CaseConfig& config) {
   const int layers = wall_layers_for_method(config);
   BuiltCase<D> built;
   built.run = config.run;
@@ -73,9 +73,9 @@ BuiltCase<D> build_case(const io::CaseConfig& config) {
         make_column_probe<D>(*column, config.material.density, config.run.gravity));
   } else if (const auto* tc = std::get_if<TaylorCouetteParams>(&config.geometry)) {
     built.particles = build_taylor_couette<D>(*tc, config.run.spacing, layers);
-    built.probes.push_back(make_taylor_couette_probe<D>(
-        *tc, couette_cell(*tc, config.material),
-        {config.material.rheology, config.mps.number_density_radius, config.mps.laplacian_radius}));
+    built.probes.push_back(
+        make_taylor_couette_probe<D>(*tc, couette_cell(*tc, config.material),
+                                     {config.material.rheology, config.mps.number_density_radius}));
     built.run.gravity = 0.0;  // 2D is the horizontal plane
   } else if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) {
     built.particles = build_dam_break<D>(*dam, config.run.spacing, layers);
@@ -134,7 +134,8 @@ Checkpoint<D> make_checkpoint(const Stepper<D>& solver,
 }
 
 template <int D>
-int run_dimension(const RunOptions& options, io::CaseReader& reader, const io::CaseConfig& config) {
+int run_dimension(const RunOptions& options, io::CaseReader& reader,
+                  const config::CaseConfig& config) {
   BuiltCase<D> built = build_case<D>(config);  // geometry errors come before any output
   auto stepper = make_stepper<D>(config, built.run, std::move(built.particles), built.probes);
   Stepper<D>& solver = *stepper;
@@ -299,7 +300,7 @@ int run_case(const RunOptions& options) {
       options.resume_dir.empty() ? options.case_path
                                  : (fs::path(options.resume_dir) / "case.toml").string());
   for (const auto& assignment : options.overrides) reader.set_override(assignment);
-  const auto config = io::read_case(reader);
+  const auto config = config::read_case(reader);
   return config.run.dimension == 3 ? run_dimension<3>(options, reader, config)
                                    : run_dimension<2>(options, reader, config);
 }

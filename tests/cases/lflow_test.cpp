@@ -154,8 +154,9 @@ TEST(LFlowRun, WcsphHoldsTheBoxsCornersWithSlippingWalls) {
   // it, sqrt(2 g H) = 2.2 m/s for the 25 cm fill, and the density within the 0.5 % that
   // (3.31)'s sound speed allows, with some margin for the splash.
   for (const std::string slip : {"murata", "free"}) {
-    const auto r = run_series(2, "wcsph_corners_" + slip,
-                              "--set run.method=wcsph --set run.end_time=0.05 --set wall.slip=" + slip);
+    const auto r =
+        run_series(2, "wcsph_corners_" + slip,
+                   "--set run.method=wcsph --set run.end_time=0.05 --set wall.slip=" + slip);
     ASSERT_EQ(r.summary["status"], "finished") << slip;
     for (const auto& [t, v] : r.speed) EXPECT_LT(v, 2.2) << slip << " at t = " << t << " s";
     EXPECT_GT(r.summary["density_ratio_min"].get<double>(), 0.99) << slip;

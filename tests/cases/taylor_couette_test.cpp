@@ -28,7 +28,8 @@ nlohmann::json run_tc(const std::string& file, const std::string& extra,
 }
 
 double torque_ratio(const nlohmann::json& s) {
-  return s["torque_per_length_n_m"].get<double>() / s["theory"]["torque_per_length_n_m"].get<double>();
+  return s["torque_per_length_n_m"].get<double>() /
+         s["theory"]["torque_per_length_n_m"].get<double>();
 }
 
 TEST(TaylorCouette, ThinGapIsPlaneCouetteFlow) {
@@ -53,8 +54,8 @@ TEST(TaylorCouette, ThesisCellAtTenMillimetresAndTheTorqueScalesWithTheViscosity
   ScratchDir full("tc_table_4_1"), half("tc_table_4_1_half_mu");
   const std::string common = "--set run.spacing=0.01 --set run.end_time=0.4";
   const auto s = run_tc("cases/thesis/taylor_couette.toml", common, full);
-  const auto h =
-      run_tc("cases/thesis/taylor_couette.toml", common + " --set material.plastic_viscosity=50", half);
+  const auto h = run_tc("cases/thesis/taylor_couette.toml",
+                        common + " --set material.plastic_viscosity=50", half);
   EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.035);
   EXPECT_NEAR(torque_ratio(s), 1.0, 0.04);
   EXPECT_LT(h["velocity_profile_rel_l2_error"].get<double>(), 0.035);

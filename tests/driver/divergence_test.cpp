@@ -29,7 +29,9 @@ testing::CliResult run_dam_break(const fs::path& dir, const std::string& dt,
       scratch);
 }
 
-std::string fmt_vtu(long index) { return fmt::format("particles_{:06d}.vtu", index); }
+std::string fmt_vtu(long index) {
+  return fmt::format("particles_{:06d}.vtu", index);
+}
 
 /// The message's "in step N (t = A to B s), particle P at (x, y) m": N, A, B, P, x, y.
 struct Where {

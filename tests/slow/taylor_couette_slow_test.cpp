@@ -13,9 +13,9 @@ namespace {
 
 nlohmann::json run_case(const std::string& file, const std::string& extra,
                         const testing::ScratchDir& scratch) {
-  const auto result = testing::run_freshflow("run " + testing::source_path(file) + " --out " +
-                                                 (scratch / "run").string() + " " + extra,
-                                             scratch);
+  const auto result = testing::run_freshflow(
+      "run " + testing::source_path(file) + " --out " + (scratch / "run").string() + " " + extra,
+      scratch);
   EXPECT_EQ(result.code, 0) << result.err;
   return testing::read_json(scratch / "run" / "summary.json");
 }
@@ -24,9 +24,9 @@ TEST(TaylorCouetteSlow, Table41AtFiveMillimetres) {
   testing::ScratchDir scratch("tc_table_4_1_5mm");
   const auto s = run_case("cases/thesis/taylor_couette.toml", "", scratch);
   EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.02);
-  EXPECT_NEAR(s["torque_per_length_n_m"].get<double>() /
-                  s["theory"]["torque_per_length_n_m"].get<double>(),
-              1.0, 0.02);
+  EXPECT_NEAR(
+      s["torque_per_length_n_m"].get<double>() / s["theory"]["torque_per_length_n_m"].get<double>(),
+      1.0, 0.02);
 }
 
 // The 3D cell at 10 mm (free-slip lids, 10 levels, 25 140 particles, about 2 minutes on 2
@@ -36,9 +36,9 @@ TEST(TaylorCouetteSlow, ThreeDimensionalCellAtTenMillimetres) {
   testing::ScratchDir scratch("tc_3d_10mm");
   const auto s = run_case("cases/verification/taylor_couette_3d.toml", "", scratch);
   EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.05);
-  EXPECT_NEAR(s["torque_per_length_n_m"].get<double>() /
-                  s["theory"]["torque_per_length_n_m"].get<double>(),
-              1.0, 0.05);
+  EXPECT_NEAR(
+      s["torque_per_length_n_m"].get<double>() / s["theory"]["torque_per_length_n_m"].get<double>(),
+      1.0, 0.05);
 }
 
 // The Bingham cell (projected viscous form, implicit no-slip ghosts: the case file). The error
@@ -47,9 +47,9 @@ TEST(TaylorCouetteSlow, ThreeDimensionalCellAtTenMillimetres) {
 // exact solution; that share is held to 3 % (measured 2.59 %): the sheared zone, R1 to r_y =
 // 56 mm, is 11 spacings wide at 5 mm, as many as the whole Newtonian gap at 10 mm, where the
 // Newtonian profile is 1.9-2.5 % off (tests/cases/taylor_couette_test.cpp). So 5 % from the ideal
-// profile (measured 4.45 %). The yield radius (the first 5 mm bin under 1 % of the wall speed) within one bin of
-// where the regularized exact solution falls under it (0.1064 m, the bin centred at 0.1075 m).
-// The Laplacian form (3.8) alone is 16 % off (18 % in the continuum limit,
+// profile (measured 4.45 %). The yield radius (the first 5 mm bin under 1 % of the wall speed)
+// within one bin of where the regularized exact solution falls under it (0.1064 m, the bin centred
+// at 0.1075 m). The Laplacian form (3.8) alone is 16 % off (18 % in the continuum limit,
 // tools/couette_viscous_forms.py). Before session 6 this test asked 3 % of the ideal profile.
 TEST(TaylorCouetteSlow, BinghamAtFiveMillimetres) {
   testing::ScratchDir scratch("tc_bingham_5mm");

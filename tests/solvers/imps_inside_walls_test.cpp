@@ -20,8 +20,8 @@ TEST(ImpsInsideWalls, AColumnAtRestHasNoneAndAParticlePastTheFloorIsReported) {
   config.run.spacing = l0;
   config.materials = {Material{1000.0, Newtonian{{10.0}}}};
   config.viscosity_solver.method = linalg::KrylovMethod::ConjugateGradient;
-  const int layers = wall_layers_for(std::max(config.mps.laplacian_radius,
-                                              config.mps.pressure_laplacian_radius));
+  const int layers =
+      wall_layers_for(std::max(config.mps.laplacian_radius, config.mps.pressure_laplacian_radius));
   ImpsSolver<2> solver(config, build_column<2>(ColumnParams{0.06, 0.06, 0.06}, l0, layers));
   solver.step();
   EXPECT_TRUE(solver.warnings().empty());
@@ -30,8 +30,8 @@ TEST(ImpsInsideWalls, AColumnAtRestHasNoneAndAParticlePastTheFloorIsReported) {
   auto& q = state.particles;
   std::size_t corner = q.size();  // the lowest, leftmost fluid particle, at (l0/2, l0/2)
   for (std::size_t i = 0; i < q.size(); ++i)
-    if (q.type[i] == ParticleType::Fluid && (corner == q.size() ||
-                                             q.position[i].sum() < q.position[corner].sum()))
+    if (q.type[i] == ParticleType::Fluid &&
+        (corner == q.size() || q.position[i].sum() < q.position[corner].sum()))
       corner = i;
   ASSERT_LT(corner, q.size());
   // Moved to (l0, -l0): between two first-layer particles and 0.71 l0 from the dummies below.

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_particles.hpp"
 #include "core/run_params.hpp"
 #include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
+#include "solvers/case_particles.hpp"
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/mps/mps_operators.hpp"
 #include "solvers/mps/pressure_poisson.hpp"

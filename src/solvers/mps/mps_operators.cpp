@@ -3,22 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "models/kernels/lattice_sums.hpp"
+
 namespace freshflow {
 namespace {
-
-/// Calls f(offset) for every lattice offset k*spacing, k != 0, with |offset| < radius.
-template <int D, class F>
-void for_each_lattice_offset(double spacing, double radius, F&& f) {
-  const int reach = static_cast<int>(std::ceil(radius / spacing));
-  IVec<D> k = IVec<D>::Constant(-reach);
-  while (true) {
-    const Vec<D> offset = k.template cast<double>() * spacing;
-    if (!k.isZero() && offset.norm() < radius) f(offset);
-    int a = 0;
-    while (a < D && ++k[a] > reach) k[a++] = -reach;
-    if (a == D) break;
-  }
-}
 
 /// C = 2d / sum_lattice r^2 w_L(r): the Laplacian coefficient that makes (3.11) exact for a
 /// quadratic field on the lattice (docs/operators.md).
@@ -54,11 +42,10 @@ MpsOperators<D>::MpsOperators(double spacing, double number_density_radius, doub
     : kernel_{number_density_radius},
       laplacian_kernel_{laplacian_radius},
       pressure_laplacian_kernel_{pressure_laplacian_radius} {
+  n0_ = lattice_number_density<D>(spacing, kernel_);
   double dilation = 0.0;
-  for_each_lattice_offset<D>(spacing, kernel_.re, [&](const Vec<D>& r) {
-    n0_ += kernel_.weight(r.norm());
-    dilation += kernel_.re / r.norm();
-  });
+  for_each_lattice_offset<D>(spacing, kernel_.re,
+                             [&](const Vec<D>& r) { dilation += kernel_.re / r.norm(); });
   kappa_ = dilation / (D * n0_);
   laplacian_coefficient_ = lattice_laplacian_coefficient<D>(spacing, laplacian_kernel_);
   projected_coefficient_ = lattice_projected_coefficient<D>(spacing, laplacian_kernel_);

@@ -39,8 +39,7 @@ struct WallGhosts {
   Vec<D> velocity_of(std::size_t j, const std::vector<Vec<D>>& u) const {
     Vec<D> v = offset[j];
     if (gain[j] == 0.0) return v;
-    for (const auto& [f, c] : stencil[static_cast<std::size_t>(source[j])])
-      v -= gain[j] * c * u[f];
+    for (const auto& [f, c] : stencil[static_cast<std::size_t>(source[j])]) v -= gain[j] * c * u[f];
     return v;
   }
 };

@@ -8,11 +8,8 @@
 // largest fluid speed it measured as it goes, against 0.1 c0 (with the c0 actually used), and
 // warns in log.txt and summary.json when either is out of range.
 
-#include <memory>
 #include <optional>
 #include <string>
-
-#include "analysis/probe.hpp"
 
 namespace freshflow {
 
@@ -42,11 +39,5 @@ Applicability assess_applicability(const ApplicabilityInput& in);
 std::optional<std::string> estimate_warning(const Applicability& a);
 /// The warning for a measured largest fluid speed above 0.1 c0, if it is.
 std::optional<std::string> measured_speed_warning(const Applicability& a, double max_speed);
-
-/// Follows the largest fluid speed and the step of a WCSPH run: timeseries columns
-/// `time_step_s` and `mach_number`, summary block `wcsph` (sound speed, L, 0.1 c0, the (3.33)
-/// estimate, the largest measured speed and Mach number, both criteria), and the warnings.
-template <int D>
-std::unique_ptr<Probe<D>> make_applicability_probe(const Applicability& a);
 
 }  // namespace freshflow

@@ -40,9 +40,8 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
       const Vec<D> r = p.position[i] - p.position[j];
       const double mu_j = fluid ? in.viscosity[j] : in.viscosity[i];
       const double a = -dt * m *
-                       sph::viscous_coefficient<D>(in.mass[j], in.viscosity[i], in.density[i],
-                                                   mu_j, in.density[j], r, kernel.gradient(r),
-                                                   kernel.h);
+                       sph::viscous_coefficient<D>(in.mass[j], in.viscosity[i], in.density[i], mu_j,
+                                                   in.density[j], r, kernel.gradient(r), kernel.h);
       if (a == 0.0) continue;
       diagonal += a;
       if (fluid)

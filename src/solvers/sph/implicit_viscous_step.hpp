@@ -40,8 +40,8 @@ class SphImplicitViscosity {
  public:
   /// Replaces the fluid particles' `velocity` (u* on entry) by the solution above.
   linalg::SolveReport solve(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
-                            const CubicSpline<D>& kernel, const SphViscousInputs& inputs,
-                            double dt, const linalg::SparseSolverParams& params,
+                            const CubicSpline<D>& kernel, const SphViscousInputs& inputs, double dt,
+                            const linalg::SparseSolverParams& params,
                             std::vector<Vec<D>>& velocity);
 
  private:

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/parallel.hpp"
-#include "solvers/mps/shear_rate.hpp"
+#include "solvers/corrected_gradient.hpp"
 #include "solvers/sph/sph_operators.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"

@@ -106,8 +106,7 @@ std::vector<std::string> WcsphSolver<D>::warnings() const {
   if (cap <= 0.0) return out;
   for (const auto& m : config_.materials) {
     const double plastic = plastic_viscosity(m.rheology);
-    const double zero_shear =
-        effective_viscosity(m.rheology, {});  // at rest, unloaded
+    const double zero_shear = effective_viscosity(m.rheology, {});  // at rest, unloaded
     if (zero_shear > std::max(cap, plastic))
       out.push_back(fmt::format(
           "WCSPH: the effective viscosity is capped at {:g} Pa s (sph.viscosity_cap; the "

@@ -20,12 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "cases/case_particles.hpp"
 #include "core/neighbor_search.hpp"
 #include "core/run_params.hpp"
+#include "linalg/sparse_solver.hpp"
 #include "models/material.hpp"
 #include "models/walls/wall_slip.hpp"
-#include "linalg/sparse_solver.hpp"
+#include "solvers/case_particles.hpp"
 #include "solvers/sph/cubic_spline.hpp"
 #include "solvers/sph/implicit_viscous_step.hpp"
 #include "solvers/sph/repulsive_wall.hpp"
@@ -78,7 +78,7 @@ class WcsphSolver final : public Stepper<D> {
   void accelerations();          // stage 5
   double adaptive_step() const;  // stage 6, before clipping
   void measure_wall_reactions();
-  void advance(double dt);  // stage 7
+  void advance(double dt);          // stage 7
   void solve_viscosity(double dt);  // stage 7, sph.viscous_integration = "implicit"
   void check_state() const;
   void set_particle_constants();

@@ -69,7 +69,8 @@ TEST(SphImplicitViscosity, SolvesItsEquationWithTheExplicitTermsCoefficients) {
     Vec<2> a = Vec<2>::Zero();
     for (auto j : b.search.neighbors(i)) {
       const Vec<2> r = b.particles.position[i] - b.particles.position[j];
-      const double mu_j = b.particles.type[j] == ParticleType::Fluid ? b.viscosity[j] : b.viscosity[i];
+      const double mu_j =
+          b.particles.type[j] == ParticleType::Fluid ? b.viscosity[j] : b.viscosity[i];
       a += sph::viscous_term<2>(b.mass[j], b.viscosity[i], kRho, mu_j, kRho, r, u[i] - u[j],
                                 b.kernel.gradient(r), b.kernel.h);
     }

@@ -202,8 +202,8 @@ TEST(SphSlipWallCorners, TheLBoxsFourCornersAndNothingElseAreCornerParticles) {
   for (std::size_t j = 0; j < q.size(); ++j)
     if (box.wall.corner_wall()[j]) corners.push_back(q.position[j]);
   const double h = 0.5 * kSpacing;
-  const std::vector<Vec<2>> expected = {{-h, -h}, {0.72 + h, -h}, {0.12 + h, 0.08 + h},
-                                        {0.72 + h, 0.08 + h}};
+  const std::vector<Vec<2>> expected = {
+      {-h, -h}, {0.72 + h, -h}, {0.12 + h, 0.08 + h}, {0.72 + h, 0.08 + h}};
   ASSERT_EQ(corners.size(), expected.size());
   for (const auto& e : expected) {
     bool found = false;

@@ -1,4 +1,4 @@
-#include "io/case_config.hpp"
+#include "config/case_config.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 
-namespace freshflow::io {
+namespace freshflow::config {
 namespace {
 
 RunParams read_run(CaseReader& r) {
@@ -363,10 +363,11 @@ CaseConfig read_case(CaseReader& reader) {
       (c.viscosity_solver.method != linalg::KrylovMethod::ConjugateGradient ||
        c.viscosity_solver.preconditioner == linalg::Preconditioner::IncompleteLu ||
        c.viscosity_solver.preconditioner == linalg::Preconditioner::Amg))
-    throw InputError("solver.viscosity",
-                     "WCSPH's implicit viscosity (sph.viscous_integration = \"implicit\") is "
-                     "solved by conjugate gradients with a Jacobi preconditioner or none: set "
-                     "solver.viscosity.method = \"cg\" and .preconditioner = \"jacobi\" or \"none\"");
+    throw InputError(
+        "solver.viscosity",
+        "WCSPH's implicit viscosity (sph.viscous_integration = \"implicit\") is "
+        "solved by conjugate gradients with a Jacobi preconditioner or none: set "
+        "solver.viscosity.method = \"cg\" and .preconditioner = \"jacobi\" or \"none\"");
   c.mps.picard_iterations =
       static_cast<int>(reader.integer("solver.viscosity.picard_iterations", 1, 1, 100));
   c.mps.picard_tolerance = reader.real("solver.viscosity.picard_tolerance", c.mps.picard_tolerance,
@@ -387,4 +388,4 @@ CaseConfig read_case(CaseReader& reader) {
   return c;
 }
 
-}  // namespace freshflow::io
+}  // namespace freshflow::config

@@ -18,7 +18,10 @@
 #include "solvers/mps/imps_params.hpp"
 #include "solvers/sph/sph_params.hpp"
 
-namespace freshflow::io {
+namespace freshflow::config {
+
+using io::CaseReader;
+using io::Limits;
 
 using GeometryParams =
     std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams, PipeParams, LFlowParams>;
@@ -39,4 +42,4 @@ struct CaseConfig {
 /// Unknown keys are rejected (reader.finish()).
 CaseConfig read_case(CaseReader& reader);
 
-}  // namespace freshflow::io
+}  // namespace freshflow::config
