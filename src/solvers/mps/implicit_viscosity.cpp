@@ -4,8 +4,6 @@
 #include <array>
 
 #include "core/parallel.hpp"
-#include "linalg/row_entries.hpp"
-#include "linalg/stacked_solver.hpp"
 #include "solvers/mps/viscous_pair.hpp"
 
 namespace freshflow {
@@ -30,46 +28,38 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
                                                 const linalg::SparseSolverParams& params,
                                                 const Particles<D>& particles,
                                                 std::vector<Vec<D>>& velocity) {
-  number_fluid_unknowns(particles, unknown_of_, particle_of_);
-  const std::size_t rows = particle_of_.size();
+  unknowns_.number(particles);
+  const auto& unknown_of = unknowns_.unknown_of;
+  const std::size_t rows = unknowns_.size();
 
-  // Each row's entries are collected (an implicit ghost adds the fluid particles of its mirror
-  // stencil, which may repeat a neighbour), sorted and merged by column, then packed into CSR.
-  std::vector<std::vector<std::pair<int, double>>> row_entries(rows);
+  // An implicit ghost adds the fluid particles of its mirror stencil, which may repeat a
+  // neighbour: the rows' entries are merged by column (viscous_rows.hpp).
   rhs_.resize(static_cast<Eigen::Index>(rows), D);
   const WallGhosts<D>* ghosts = problem.ghosts;
-  for_each_index(rows, [&](std::size_t k) {
-    const std::size_t i = particle_of_[k];
-    auto& entries = row_entries[k];
-    entries.clear();
-    double diagonal = 1.0;
-    Vec<D> known = velocity[i];
+  const auto build = [&](std::size_t k, std::span<RowEntries> block) {
+    const std::size_t i = unknowns_.particle_of[k];
+    ScalarViscousRow<D> row{block[0], 1.0, velocity[i]};
     for (auto j : problem.neighbors.neighbors(i)) {
-      const double a = pair_coefficient(problem, ops, i, j, unknown_of_[j] >= 0);
-      if (a == 0.0 && unknown_of_[j] < 0) continue;
-      diagonal += a;
-      if (unknown_of_[j] >= 0) {
-        entries.emplace_back(unknown_of_[j], -a);
+      const double a = pair_coefficient(problem, ops, i, j, unknown_of[j] >= 0);
+      if (a == 0.0 && unknown_of[j] < 0) continue;
+      if (unknown_of[j] >= 0) {
+        row.couple_unknown(unknown_of[j], a);
       } else if (ghosts && ghosts->gain[j] != 0.0) {  // u_j = offset_j - gain_j sum_f c_sf u_f
-        known += a * ghosts->offset[j];
+        row.couple_known(ghosts->offset[j], a);
         const auto& stencil = ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])];
         for (const auto& [f, c] : stencil)
-          if (unknown_of_[f] >= 0) entries.emplace_back(unknown_of_[f], a * ghosts->gain[j] * c);
+          if (unknown_of[f] >= 0) row.entries.emplace_back(unknown_of[f], a * ghosts->gain[j] * c);
       } else {
-        known += a * velocity[j];  // walls: their prescribed (or lagged ghost) velocity
+        row.couple_known(velocity[j], a);  // walls: their prescribed (or lagged ghost) velocity
       }
     }
     if (problem.drag) {
-      diagonal += (*problem.drag)[i];
-      known += (*problem.drag_rhs)[i];
+      row.diagonal += (*problem.drag)[i];
+      row.known += (*problem.drag_rhs)[i];
     }
-    entries.emplace_back(static_cast<int>(k), diagonal);
-    entries.resize(linalg::merge_row_entries(entries.data(), entries.size()));
-    rhs_.row(static_cast<Eigen::Index>(k)) = known.transpose();
-  });
-  linalg::pack_rows(
-      rows, [&](std::size_t k) { return std::span<const std::pair<int, double>>(row_entries[k]); },
-      matrix_);
+    row.finish(static_cast<int>(k), rhs_);
+  };
+  assemble_viscous_rows(rows, 1, row_entries_, build, matrix_);
 
   // The components share the matrix. Conjugate gradients solve them as one stacked system
   // (the matrix read once an iteration for all of them, rows in parallel: stacked_solver.hpp).
@@ -81,23 +71,14 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
   const bool stacked = params.method == linalg::KrylovMethod::ConjugateGradient &&
                        params.preconditioner != linalg::Preconditioner::Amg &&
                        params.preconditioner != linalg::Preconditioner::IncompleteLu;
-  if (stacked) {
-    solution_.resize(static_cast<Eigen::Index>(rows), D);
-    for (std::size_t k = 0; k < rows; ++k)
-      solution_.row(static_cast<Eigen::Index>(k)) = velocity[particle_of_[k]].transpose();
-    const auto report = linalg::solve_stacked(matrix_, rhs_, solution_, params);
-    if (!report.converged) return report;
-    for_each_index(rows, [&](std::size_t k) {
-      velocity[particle_of_[k]] = solution_.row(static_cast<Eigen::Index>(k)).transpose();
-    });
-    return report;
-  }
+  if (stacked)
+    return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, params, velocity);
   std::array<linalg::Vector, D> u;
   std::array<linalg::SolveReport, D> reports;
   for (int a = 0; a < D; ++a) {
     u[a].resize(static_cast<Eigen::Index>(rows));
     for (std::size_t k = 0; k < rows; ++k)
-      u[a][static_cast<Eigen::Index>(k)] = velocity[particle_of_[k]][a];
+      u[a][static_cast<Eigen::Index>(k)] = velocity[unknowns_.particle_of[k]][a];
   }
   const auto solve_component = [&](std::size_t a) {
     linalg::Vector rhs = rhs_.col(static_cast<Eigen::Index>(a));
@@ -116,7 +97,8 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     if (reports[a].iterations >= worst.iterations) worst = reports[a];
   }
   for_each_index(rows, [&](std::size_t k) {
-    for (int a = 0; a < D; ++a) velocity[particle_of_[k]][a] = u[a][static_cast<Eigen::Index>(k)];
+    for (int a = 0; a < D; ++a)
+      velocity[unknowns_.particle_of[k]][a] = u[a][static_cast<Eigen::Index>(k)];
   });
   return worst;
 }

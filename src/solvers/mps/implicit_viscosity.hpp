@@ -20,6 +20,7 @@
 
 #include "linalg/stacked_solver.hpp"
 #include "solvers/mps/viscous_operator.hpp"
+#include "solvers/viscous_rows.hpp"
 
 namespace freshflow {
 
@@ -39,8 +40,8 @@ class ImplicitViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& centres) const override;
 
  private:
-  std::vector<int> unknown_of_;
-  std::vector<std::size_t> particle_of_;
+  FluidUnknowns unknowns_;
+  std::vector<RowEntries> row_entries_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_;       ///< one column per component
   linalg::ColumnBlock solution_;  ///< the stacked solve's unknowns

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
-#include "linalg/row_entries.hpp"
 #include "solvers/mps/viscous_pair.hpp"
 
 namespace freshflow {
@@ -43,35 +42,34 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
                                                  const linalg::SparseSolverParams& params,
                                                  const Particles<D>& particles,
                                                  std::vector<Vec<D>>& velocity) {
-  number_fluid_unknowns(particles, unknown_of_, particle_of_);
-  const std::size_t blocks = particle_of_.size();
+  unknowns_.number(particles);
+  const auto& unknown_of = unknowns_.unknown_of;
+  const std::size_t blocks = unknowns_.size();
   const std::size_t rows = D * blocks;
 
-  std::vector<std::vector<std::pair<int, double>>> row_entries(rows);
   rhs_.resize(static_cast<Eigen::Index>(rows));
   const WallGhosts<D>* ghosts = problem.ghosts;
-  for_each_index(blocks, [&](std::size_t k) {
-    const std::size_t i = particle_of_[k];
-    for (int c = 0; c < D; ++c) row_entries[D * k + static_cast<std::size_t>(c)].clear();
+  const auto build = [&](std::size_t k, std::span<RowEntries> block_rows) {
+    const std::size_t i = unknowns_.particle_of[k];
     Eigen::Matrix<double, D, D> diagonal = Eigen::Matrix<double, D, D>::Identity();
     Vec<D> known = velocity[i];
     for (auto j : problem.neighbors.neighbors(i)) {
-      const auto block = pair_block(problem, ops, i, j, unknown_of_[j] >= 0);
+      const auto block = pair_block(problem, ops, i, j, unknown_of[j] >= 0);
       if (block.isZero(0.0)) continue;
       diagonal += block;
       const auto couple = [&](int unknown, double factor) {  // factor * block on u**_unknown
         for (int c = 0; c < D; ++c)
           for (int b = 0; b < D; ++b)
-            row_entries[D * k + static_cast<std::size_t>(c)].emplace_back(D * unknown + b,
-                                                                          factor * block(c, b));
+            block_rows[static_cast<std::size_t>(c)].emplace_back(D * unknown + b,
+                                                                 factor * block(c, b));
       };
-      if (unknown_of_[j] >= 0) {
-        couple(unknown_of_[j], -1.0);
+      if (unknown_of[j] >= 0) {
+        couple(unknown_of[j], -1.0);
       } else if (ghosts && ghosts->gain[j] != 0.0) {  // u_j = offset_j - gain_j sum_f c_sf u_f
         known += block * ghosts->offset[j];
         const auto& stencil = ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])];
         for (const auto& [f, c] : stencil)
-          if (unknown_of_[f] >= 0) couple(unknown_of_[f], ghosts->gain[j] * c);
+          if (unknown_of[f] >= 0) couple(unknown_of[f], ghosts->gain[j] * c);
       } else {
         known += block * velocity[j];  // walls: their prescribed (or lagged ghost) velocity
       }
@@ -82,23 +80,20 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
     }
     const int column = static_cast<int>(D * k);
     for (int c = 0; c < D; ++c) {
-      auto& entries = row_entries[D * k + static_cast<std::size_t>(c)];
-      for (int b = 0; b < D; ++b) entries.emplace_back(column + b, diagonal(c, b));
-      entries.resize(linalg::merge_row_entries(entries.data(), entries.size()));
+      for (int b = 0; b < D; ++b)
+        block_rows[static_cast<std::size_t>(c)].emplace_back(column + b, diagonal(c, b));
       rhs_[static_cast<Eigen::Index>(D * k) + c] = known[c];
     }
-  });
-  linalg::pack_rows(
-      rows, [&](std::size_t k) { return std::span<const std::pair<int, double>>(row_entries[k]); },
-      matrix_);
+  };
+  assemble_viscous_rows(blocks, D, row_entries_, build, matrix_);
 
   solution_.resize(static_cast<Eigen::Index>(rows));
   for (std::size_t k = 0; k < blocks; ++k)
-    solution_.segment<D>(static_cast<Eigen::Index>(D * k)) = velocity[particle_of_[k]];
+    solution_.segment<D>(static_cast<Eigen::Index>(D * k)) = velocity[unknowns_.particle_of[k]];
   const auto report = solver_.solve(matrix_, rhs_, solution_, params);
   if (!report.converged) return report;
   for_each_index(blocks, [&](std::size_t k) {
-    velocity[particle_of_[k]] = solution_.segment<D>(static_cast<Eigen::Index>(D * k));
+    velocity[unknowns_.particle_of[k]] = solution_.segment<D>(static_cast<Eigen::Index>(D * k));
   });
   return report;
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "solvers/mps/viscous_operator.hpp"
+#include "solvers/viscous_rows.hpp"
 
 namespace freshflow {
 
@@ -48,8 +49,8 @@ class ProjectedViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& centres) const override;
 
  private:
-  std::vector<int> unknown_of_;
-  std::vector<std::size_t> particle_of_;
+  FluidUnknowns unknowns_;
+  std::vector<RowEntries> row_entries_;
   linalg::SparseMatrix matrix_;
   linalg::Vector rhs_;
   linalg::Vector solution_;

@@ -1,6 +1,6 @@
 #pragma once
 // What the implicit viscous operators (implicit_viscosity.hpp, projected_viscosity.hpp) share:
-// the numbering of their unknowns, the walls' reactions, and the pair viscosity of thesis
+// the walls' reactions, and the pair viscosity of thesis
 // (4.3)/(4.7), the harmonic mean of the pair's viscosities over the arithmetic mean of their
 // densities,
 //
@@ -25,20 +25,6 @@ double viscous_pair_mobility(const ViscosityProblem<D>& problem, std::size_t i, 
       !j_is_fluid ? mu[i] : (mu[i] + mu[j] > 0.0 ? 2.0 * mu[i] * mu[j] / (mu[i] + mu[j]) : 0.0);
   const auto& rho = problem.density;
   return pair_mu * 2.0 / (rho[i] + rho[j]);
-}
-
-/// Numbers the fluid particles in order: unknown_of[i] is particle i's unknown (-1 for walls),
-/// particle_of[k] the particle of unknown k.
-template <int D>
-void number_fluid_unknowns(const Particles<D>& particles, std::vector<int>& unknown_of,
-                           std::vector<std::size_t>& particle_of) {
-  unknown_of.assign(particles.size(), -1);
-  particle_of.clear();
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    if (particles.type[i] == ParticleType::Fluid) {
-      unknown_of[i] = static_cast<int>(particle_of.size());
-      particle_of.push_back(i);
-    }
 }
 
 /// Viscous reactions of the walls with motion index m (particles.wall_motion == m) on the solved

@@ -16,13 +16,13 @@
 // makes the explicit step 20-100 times shorter than the CFL step of (3.26)-(3.28).
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "core/neighbor_search.hpp"
 #include "core/particles.hpp"
 #include "linalg/stacked_solver.hpp"
 #include "solvers/sph/cubic_spline.hpp"
+#include "solvers/viscous_rows.hpp"
 
 namespace freshflow {
 
@@ -45,9 +45,8 @@ class SphImplicitViscosity {
                             std::vector<Vec<D>>& velocity);
 
  private:
-  std::vector<int> unknown_of_;
-  std::vector<std::size_t> particle_of_;
-  std::vector<std::vector<std::pair<int, double>>> rows_;
+  FluidUnknowns unknowns_;
+  std::vector<RowEntries> rows_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_, solution_;
 };

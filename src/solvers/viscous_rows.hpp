@@ -1,0 +1,110 @@
+#pragma once
+// What the implicit viscous steps of both methods share (I-MPS's Laplacian form (3.8) and its
+// projected form, WCSPH's implicit (3.6)): the fluid particles' velocities are the unknowns,
+// each fluid particle i gives the row(s)
+//
+//   (c_i + sum_j a_ij) u_i - sum_{j fluid} a_ij u_j = c_i u*_i + sum_{j wall} a_ij u_j,
+//
+// a_ij >= 0 the pair's coupling (a scalar, or a d x d block in the projected form) and c_i the
+// row's scale (1, or m_i where WCSPH multiplies by the mass to make the matrix symmetric);
+// walls are known and go to the right side. The rows are built in parallel, each one's
+// (column, value) entries merged by column, and packed into one CSR matrix.
+
+#include <Eigen/Dense>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "linalg/row_entries.hpp"
+#include "linalg/stacked_solver.hpp"
+
+namespace freshflow {
+
+/// The fluid particles numbered in order: unknown_of[i] is particle i's unknown (-1 for all
+/// others), particle_of[k] the particle of unknown k.
+struct FluidUnknowns {
+  std::vector<int> unknown_of;
+  std::vector<std::size_t> particle_of;
+
+  template <int D>
+  void number(const Particles<D>& particles) {
+    unknown_of.assign(particles.size(), -1);
+    particle_of.clear();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (particles.type[i] == ParticleType::Fluid) {
+        unknown_of[i] = static_cast<int>(particle_of.size());
+        particle_of.push_back(i);
+      }
+  }
+  std::size_t size() const { return particle_of.size(); }
+  bool is_unknown(std::size_t j) const { return unknown_of[j] >= 0; }
+};
+
+using RowEntries = std::vector<std::pair<int, double>>;
+
+/// Builds `blocks` blocks of `width` rows each: build(k, rows) fills the entries of block k's
+/// rows (a span of `width` emptied rows, diagonal included), in parallel over the blocks; the
+/// entries are then merged by column and packed into `matrix`.
+template <class BuildBlock>
+void assemble_viscous_rows(std::size_t blocks, std::size_t width, std::vector<RowEntries>& rows,
+                           BuildBlock build, linalg::SparseMatrix& matrix) {
+  rows.resize(blocks * width);
+  for_each_index(blocks, [&](std::size_t k) {
+    const std::span<RowEntries> block(rows.data() + k * width, width);
+    for (auto& row : block) row.clear();
+    build(k, block);
+    for (auto& row : block) row.resize(linalg::merge_row_entries(row.data(), row.size()));
+  });
+  linalg::pack_rows(
+      rows.size(), [&](std::size_t r) { return std::span<const std::pair<int, double>>(rows[r]); },
+      matrix);
+}
+
+/// One scalar row under assembly: c_i + sum_j a_ij on the diagonal, -a_ij on a fluid
+/// neighbour's column, a_ij u_j of a known neighbour on the right side.
+template <int D>
+struct ScalarViscousRow {
+  RowEntries& entries;
+  double diagonal;  ///< c_i, then the couplings added
+  Vec<D> known;     ///< c_i u*_i, then the known neighbours added
+
+  void couple_unknown(int unknown, double a) {
+    diagonal += a;
+    entries.emplace_back(unknown, -a);
+  }
+  void couple_known(const Vec<D>& velocity, double a) {
+    diagonal += a;
+    known += a * velocity;
+  }
+  /// Puts the diagonal in column `unknown` (the row's own) and the right side in rhs row k.
+  void finish(int unknown, linalg::ColumnBlock& rhs) const {
+    entries.emplace_back(unknown, diagonal);
+    rhs.row(static_cast<Eigen::Index>(unknown)) = known.transpose();
+  }
+};
+
+/// Solves the d components side by side on the one matrix (linalg/stacked_solver.hpp), from
+/// the fluid velocities as first guess, and writes the solution back into `velocity` when it
+/// converged.
+template <int D>
+linalg::SolveReport solve_viscous_components(const linalg::SparseMatrix& matrix,
+                                             const linalg::ColumnBlock& rhs,
+                                             linalg::ColumnBlock& solution,
+                                             const FluidUnknowns& unknowns,
+                                             const linalg::SparseSolverParams& params,
+                                             std::vector<Vec<D>>& velocity) {
+  const std::size_t rows = unknowns.size();
+  solution.resize(static_cast<Eigen::Index>(rows), D);
+  for (std::size_t k = 0; k < rows; ++k)
+    solution.row(static_cast<Eigen::Index>(k)) = velocity[unknowns.particle_of[k]].transpose();
+  const auto report = linalg::solve_stacked(matrix, rhs, solution, params);
+  if (!report.converged) return report;
+  for_each_index(rows, [&](std::size_t k) {
+    velocity[unknowns.particle_of[k]] = solution.row(static_cast<Eigen::Index>(k)).transpose();
+  });
+  return report;
+}
+
+}  // namespace freshflow
