@@ -9,6 +9,7 @@
 // fluid's at the wall) are left out.
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -25,6 +26,39 @@ template <int D>
 double shear_rate(const Matrix<D>& grad_u) {
   const Matrix<D> rate = 0.5 * (grad_u + grad_u.transpose());
   return std::sqrt(2.0 * (rate.array() * rate.array()).sum());
+}
+
+/// The thin-neighbourhood test of a moment matrix M = sum_j w r r^T / r^2 (symmetric, positive
+/// semi-definite): whether it resolves every direction well enough to be inverted, tr M > 0 and
+/// |det M| >= ratio (tr M / d)^d. det M / (tr M / d)^d is the product of the eigenvalues over
+/// that of their mean: 1 on a full lattice, 0 for a lone particle or a line of particles. Each
+/// use names its own ratio: 1e-6 where a gradient is corrected (velocity, viscosity, the
+/// no-slip ghosts' mirror), 0.5 in I-MPS's corrected pressure gradient (pressure_gradient.hpp).
+template <int D>
+bool resolves_all_directions(const Matrix<D>& moment, double ratio) {
+  const double scale = moment.trace();
+  return scale > 0.0 && std::abs(moment.determinant()) >= ratio * std::pow(scale / D, D);
+}
+
+/// The inverse of a symmetric moment matrix M = sum_k lambda_k e_k e_k^T, taken on the
+/// directions the neighbours resolve, lambda_k > `ratio` lambda_max, and zero on the others:
+/// the thin-neighbourhood treatment of WCSPH's corrected gradient (ratio 1e-2). A particle
+/// whose neighbours lie in one row (a strand of fluid along a slipping wall) has a lambda near
+/// zero across the row; inverting it turned a velocity difference of 0.03 m/s along the strand
+/// into a shear rate of 3800 1/s, and the slip law's extrapolation of that gradient fed the
+/// particle's own velocity back 1.4-fold a step (docs/lflow.md). Where M has full rank,
+/// G = F M^-1 is exact for a linear field.
+template <int D>
+Matrix<D> resolved_inverse(const Matrix<D>& moment, double ratio) {
+  const Eigen::SelfAdjointEigenSolver<Matrix<D>> eigen(0.5 * (moment + moment.transpose()));
+  const auto& lambda = eigen.eigenvalues();
+  const double largest = lambda[D - 1];
+  Matrix<D> inverse = Matrix<D>::Zero();
+  if (!(largest > 0.0)) return inverse;
+  for (int k = 0; k < D; ++k)
+    if (lambda[k] > ratio * largest)
+      inverse += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose() / lambda[k];
+  return inverse;
 }
 
 /// G_i with the weight `weight(r)`. A neighbourhood too thin to invert (a lone particle, a line
@@ -45,10 +79,8 @@ Matrix<D> corrected_velocity_gradient(std::size_t i, const std::vector<Vec<D>>& 
     moment += (w / r2) * r * r.transpose();
     flux += (w / r2) * (u[j] - u[i]) * r.transpose();
   }
-  const double scale = moment.trace();
-  if (scale <= 0.0) return Matrix<D>::Zero();
-  if (std::abs(moment.determinant()) < 1e-6 * std::pow(scale / D, D))
-    return flux * plain_coefficient;
+  if (moment.trace() <= 0.0) return Matrix<D>::Zero();
+  if (!resolves_all_directions<D>(moment, 1e-6)) return flux * plain_coefficient;
   return flux * moment.inverse();
 }
 

@@ -1,16 +1,18 @@
 #pragma once
-// The time step of a particle method, as the driver sees it (issue 7): I-MPS and WCSPH share
+// The time step of a particle method, as the driver sees it: I-MPS and WCSPH share
 // the particles, neighbours, rheology, walls, geometries, probes, outputs and checkpoints, and
 // differ only behind this interface. The driver picks one by `run.method`.
 
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/particles.hpp"
 #include "models/walls/wall_reaction.hpp"
 #include "solvers/solver_state.hpp"
+#include "solvers/stages.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -24,6 +26,11 @@ class Stepper {
   /// A fixed-step method ignores it (the driver counts its steps); an adaptive one clips its
   /// step so that the run lands on `until` exactly. Throws RunError when the step fails.
   virtual void step(double until) = 0;
+  /// The names of the step's stages, in the order step() runs them (docs/stages.md).
+  virtual std::vector<std::string> stage_names() const = 0;
+  /// Calls `hook` before or after every run of the named stage (stages.hpp); throws
+  /// std::invalid_argument for a stage this method's step does not have.
+  virtual void add_hook(std::string_view stage, HookPoint point, StageHook<D> hook) = 0;
   /// Whether the step is adaptive (WCSPH) or fixed at `run.time_step` (I-MPS).
   virtual bool adaptive() const = 0;
 

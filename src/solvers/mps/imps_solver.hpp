@@ -10,6 +10,9 @@
 //      n* there, free-surface flags;
 //   6. pressure Poisson equation (3.10)-(3.11);
 //   7. correction u^{n+1} = u** - dt/rho grad P (3.13)/(4.9), r^{n+1} = r* + dt (u^{n+1} - u**).
+// The stages' names (docs/stages.md): number_density, wall_velocities, viscosity, body_forces,
+// predict_positions, pressure, correct, check (with `mps.pressure_predictor`: body_forces,
+// last_pressure, viscosity, remove_last_pressure in the middle).
 // Viscosity comes before gravity, not after as SPEC.md lists them: a fluid at rest then enters
 // the viscosity solve at rest. In the other order the no-slip walls diffuse the gravity kick
 // dt g into a boundary layer each step, a rotational velocity that the pressure projection
@@ -18,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/run_params.hpp"
@@ -31,6 +35,8 @@
 #include "solvers/mps/wall_friction.hpp"
 #include "solvers/mps/wall_ghosts.hpp"
 #include "solvers/solver_state.hpp"
+#include "solvers/stages.hpp"
+#include "solvers/step_failure.hpp"
 #include "solvers/step_stats.hpp"
 
 namespace freshflow {
@@ -56,6 +62,8 @@ template <int D>
 class ImpsSolver {
  public:
   ImpsSolver(ImpsConfig config, CaseParticles<D> geometry);
+  ImpsSolver(const ImpsSolver&) = delete;  // the stages and working fields point into it
+  ImpsSolver& operator=(const ImpsSolver&) = delete;
 
   /// The state to checkpoint, and the way back to it: restore() takes a state saved from a
   /// solver built from the same case (same particle count; checked by the caller) and
@@ -63,8 +71,12 @@ class ImpsSolver {
   ImpsState<D> state() const;
   void restore(ImpsState<D> state);
 
-  /// Advances one time step; throws RunError (what, when, where) when the step fails.
+  /// Advances one time step, running its stages (stages.hpp, docs/stages.md) in order;
+  /// throws RunError (what, when, where) when the step fails.
   void step();
+  std::vector<std::string> stage_names() const { return stages_.names(); }
+  /// Calls `hook` before or after every run of the named stage (StageList::add_hook).
+  void add_hook(std::string_view stage, HookPoint point, StageHook<D> hook);
 
   const Particles<D>& particles() const { return particles_; }
   const MpsOperators<D>& operators() const { return ops_; }
@@ -101,17 +113,15 @@ class ImpsSolver {
   /// or more (2 l0 below a fluid particle at its lattice place).
   std::size_t count_fluid_inside_walls() const;
   void set_particle_constants();  // density_, needs_neighbors_ from type and material
-  /// Throws RunError: what, in which step (and its times), which particle and where it is
-  /// (`which` says how the particle was chosen: "particle", "fastest particle"), then `hint`.
-  [[noreturn]] void fail(const std::string& what, std::size_t particle,
-                         const char* which = "particle", const std::string& hint = "") const;
-  /// A Krylov solve ("viscosity" or "pressure") that did not converge: fail() with its numbers.
+  void build_stages();
+  /// The step being taken, for the failure messages (step_failure.hpp).
+  StepWindow window() const;
+  [[noreturn]] void fail(const std::string& what, std::size_t particle) const;
+  /// A particle outside the neighbour search's domain box or at a non-finite place.
+  [[noreturn]] void fail_outside(std::size_t particle, const char* stage) const;
+  /// A Krylov solve ("viscosity" or "pressure") that did not converge.
   [[noreturn]] void fail_unconverged(const char* solve, const linalg::SolveReport& report,
                                      const linalg::SparseSolverParams& params) const;
-  /// The fluid particle of the largest (or a non-finite) speed: where a failed solve is named.
-  std::size_t fastest_particle() const;
-  /// fail() for a particle outside the neighbour search's domain box or at a non-finite place.
-  [[noreturn]] void fail_outside(std::size_t particle, const char* stage) const;
 
   ImpsConfig config_;
   Particles<D> particles_;
@@ -136,6 +146,9 @@ class ImpsSolver {
   long step_ = 0;
   WallGhosts<D> ghosts_;  // the no-slip walls' velocities as a map of the fluid's
   StepStats stats_;
+  StageList<D> stages_;
+  const std::vector<Vec<D>>* working_position_ = nullptr;  // r^n, then r* (hooks' view)
+  const std::vector<Vec<D>>* working_velocity_ = nullptr;  // u^n, then u**
   std::size_t inside_walls_max_ = 0;  // the most fluid particles inside walls at once
   double inside_walls_since_ = -1.0;  // when the first one was found (s); < 0: never
 };

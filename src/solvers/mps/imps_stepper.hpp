@@ -16,6 +16,10 @@ class ImpsStepper final : public Stepper<D> {
       : solver_(std::move(config), std::move(geometry)) {}
 
   void step(double /*until*/) override { solver_.step(); }
+  std::vector<std::string> stage_names() const override { return solver_.stage_names(); }
+  void add_hook(std::string_view stage, HookPoint point, StageHook<D> hook) override {
+    solver_.add_hook(stage, point, std::move(hook));
+  }
   bool adaptive() const override { return false; }
   const Particles<D>& particles() const override { return solver_.particles(); }
   double time() const override { return solver_.time(); }

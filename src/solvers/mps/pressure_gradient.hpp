@@ -21,6 +21,7 @@
 #include <cmath>
 #include <vector>
 
+#include "solvers/corrected_gradient.hpp"
 #include "solvers/mps/mps_operators.hpp"
 
 namespace freshflow {
@@ -46,11 +47,7 @@ Vec<D> pressure_acceleration(std::size_t i, const std::vector<Vec<D>>& x,
     sum += bracket * w / r2 * r;
     if (corrected) moment += (w / r2) * r * r.transpose();
   }
-  if (corrected) {
-    const double scale = moment.trace();
-    if (scale > 0.0 && std::abs(moment.determinant()) >= 0.5 * std::pow(scale / D, D))
-      return -(moment.inverse() * sum);
-  }
+  if (corrected && resolves_all_directions<D>(moment, 0.5)) return -(moment.inverse() * sum);
   return -ops.gradient_coefficient() * sum;
 }
 

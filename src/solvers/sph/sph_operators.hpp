@@ -2,8 +2,6 @@
 // The WCSPH pair terms of thesis 3.2, each the contribution of neighbour j to particle i, with
 // r_ij = x_i - x_j, u_ij = u_i - u_j and grad W = grad_i W(r_ij, h) (cubic_spline.hpp).
 
-#include <Eigen/Eigenvalues>
-
 #include "core/vec.hpp"
 
 namespace freshflow::sph {
@@ -45,28 +43,6 @@ template <int D>
 Vec<D> viscous_term(double m_j, double mu_i, double rho_i, double mu_j, double rho_j,
                     const Vec<D>& r_ij, const Vec<D>& u_ij, const Vec<D>& grad_w, double h) {
   return viscous_coefficient<D>(m_j, mu_i, rho_i, mu_j, rho_j, r_ij, grad_w, h) * u_ij;
-}
-
-/// The inverse of the gradient correction's moment M = sum_j V_j (x_j - x_i) grad W^T, which is
-/// symmetric (grad W lies along r): M = sum_k lambda_k e_k e_k^T, inverted on the directions
-/// the neighbours resolve, lambda_k > 1e-2 lambda_max, and zero on the others. A particle whose
-/// neighbours lie in one row (a strand of fluid along a slipping wall) has a lambda near zero
-/// across the row; inverting it turned a velocity difference of 0.03 m/s along the strand into
-/// a shear rate of 3800 1/s, and the slip law's extrapolation of that gradient fed the
-/// particle's own velocity back 1.4-fold a step (L-flow series 2, docs/lflow.md). Where M has
-/// full rank, G = F M^-1 is exact for a linear field, as before.
-template <int D>
-Eigen::Matrix<double, D, D> resolved_inverse(const Eigen::Matrix<double, D, D>& moment) {
-  using Mat = Eigen::Matrix<double, D, D>;
-  const Eigen::SelfAdjointEigenSolver<Mat> eigen(0.5 * (moment + moment.transpose()));
-  const auto& lambda = eigen.eigenvalues();
-  const double largest = lambda[D - 1];
-  Mat inverse = Mat::Zero();
-  if (!(largest > 0.0)) return inverse;
-  for (int k = 0; k < D; ++k)
-    if (lambda[k] > 1e-2 * largest)
-      inverse += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose() / lambda[k];
-  return inverse;
 }
 
 }  // namespace freshflow::sph

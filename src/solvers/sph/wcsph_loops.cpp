@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "solvers/corrected_gradient.hpp"
+#include "solvers/particle_fields.hpp"
 #include "solvers/sph/sph_operators.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"
@@ -63,23 +64,11 @@ void WcsphSolver<D>::rates() {
       flux -= volume * u_ij * grad.transpose();
     }
     density_rate_[i] = drho;
-    velocity_gradient_[i] = flux * sph::resolved_inverse<D>(moment);
+    velocity_gradient_[i] = flux * resolved_inverse<D>(moment, 1e-2);
     particles_.shear_rate[i] = freshflow::shear_rate<D>(velocity_gradient_[i]);
   });
-  const double cap = config_.sph.viscosity_cap;
-  for (std::size_t m = 0; m < config_.materials.size(); ++m)
-    std::visit(
-        [&](const auto& law) {
-          const double ceiling = std::max(cap, plastic_viscosity(config_.materials[m].rheology));
-          for_each_index(particles_.size(), [&](std::size_t i) {
-            if (particles_.material[i] != m || !is_fluid(type[i])) return;
-            const double mu = effective_viscosity(
-                law,
-                {particles_.shear_rate[i], particles_.pressure[i], particles_.shearing_time[i]});
-            particles_.viscosity[i] = cap > 0.0 ? std::min(mu, ceiling) : mu;
-          });
-        },
-        config_.materials[m].rheology);
+  update_effective_viscosity(particles_, config_.materials, ViscosityScope::FluidOnly,
+                             config_.sph.viscosity_cap);
 }
 
 template <int D>

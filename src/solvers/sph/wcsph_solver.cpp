@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "models/rheology/shearing_clock.hpp"
+#include "solvers/particle_fields.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"
 
@@ -50,42 +51,33 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
   courant_term_.assign(n, 0.0);
   reactions_.assign(motions_.size(), WallReaction<D>{});
   dt_ = config_.run.time_step;
+  build_stages();
 }
 
 template <int D>
 void WcsphSolver<D>::set_particle_constants() {
-  const std::size_t n = particles_.size();
-  rho0_.resize(n);
-  mass_.resize(n);
-  needs_neighbors_.resize(n);
+  rho0_ = material_densities(particles_, config_.materials);
   const double volume = std::pow(config_.run.spacing, D);
-  for (std::size_t i = 0; i < n; ++i) {
-    rho0_[i] = config_.materials.at(particles_.material[i]).density;
-    mass_[i] = rho0_[i] * volume;
-    needs_neighbors_[i] = is_fluid(particles_.type[i]);
-  }
+  mass_.resize(rho0_.size());
+  for (std::size_t i = 0; i < rho0_.size(); ++i) mass_[i] = rho0_[i] * volume;
+  needs_neighbors_ = neighbor_mask(particles_, is_fluid);
   slip_.mark(particles_);
 }
 
 template <int D>
 SolverState<D> WcsphSolver<D>::state() const {
-  SolverState<D> s;
-  s.particles = particles_;
-  s.time = time_;
-  s.step = step_;
-  s.pressure_offset.assign(particles_.size(), 0.0);
-  s.density = density_;
-  return s;
+  return {particles_, time_, step_, WcsphOwnState{density_}};
 }
 
 template <int D>
 void WcsphSolver<D>::restore(SolverState<D> state) {
-  if (state.density.size() != state.particles.size())
+  auto* own = std::get_if<WcsphOwnState>(&state.own);
+  if (!own || own->density.size() != state.particles.size())
     throw std::runtime_error("the checkpoint holds no WCSPH density field");
   particles_ = std::move(state.particles);
   time_ = state.time;
   step_ = state.step;
-  density_ = std::move(state.density);
+  density_ = std::move(own->density);
   set_particle_constants();
 }
 
@@ -118,19 +110,10 @@ std::vector<std::string> WcsphSolver<D>::warnings() const {
 }
 
 template <int D>
-void WcsphSolver<D>::fail(const std::string& what, std::size_t particle) const {
-  const auto& x = particles_.position[particle];
-  std::string where;
-  for (int a = 0; a < D; ++a) where += fmt::format("{}{:.6g}", a ? ", " : "", x[a]);
-  throw RunError(fmt::format("{} at step {} (t = {:.6g} s), particle {} at ({}) m", what, step_ + 1,
-                             time_, particle, where));
-}
-
-template <int D>
 void WcsphSolver<D>::find_neighbors() {
   const auto start = std::chrono::steady_clock::now();
   if (auto escaped = search_.build(particles_.position, needs_neighbors_))
-    fail("a particle left the domain or became non-finite (neighbour search)", *escaped);
+    fail_outside(window(), particles_, *escaped, search_.domain(), "neighbour search");
   stats_.neighbor_seconds += seconds_since(start);
 }
 
@@ -158,10 +141,7 @@ void WcsphSolver<D>::solve_viscosity(double dt) {
       config_.viscosity_solver, particles_.velocity);
   stats_.viscosity_iterations = report.iterations;
   if (!report.converged)
-    throw RunError(fmt::format(
-        "the implicit viscosity solve did not converge at step {} (t = {:.6g} s): relative "
-        "residual {:.3g} after {} iterations (solver.viscosity.tolerance, .max_iterations)",
-        step_ + 1, time_, report.relative_residual, report.iterations));
+    fail_unconverged("viscosity", report, config_.viscosity_solver, window(), particles_);
 }
 
 template <int D>
@@ -217,33 +197,54 @@ void WcsphSolver<D>::check_state() const {
   }
 }
 
+/// The step's stages in order (docs/stages.md).
+template <int D>
+void WcsphSolver<D>::build_stages() {
+  stages_.add("wall_velocities", [this] { set_wall_velocities(particles_, motions_); });
+  stages_.add("neighbors", [this] { find_neighbors(); });
+  stages_.add("shepard_filter", [this] {
+    const int every = config_.sph.shepard_interval;
+    if (every > 0 && step_ > 0 && step_ % every == 0) shepard_filter();
+  });
+  stages_.add("pressure", [this] {
+    update_pressure();
+    if (slip_.active()) update_wall_pressure();  // the slipping walls' pressure term reads it
+  });
+  stages_.add("rates", [this] { rates(); });
+  stages_.add("slip_walls", [this] {
+    slip_.update(particles_, search_, kernel_, wall_, config_.run.spacing, density_,
+                 velocity_gradient_);
+  });
+  stages_.add("accelerations", [this] {
+    accelerations();
+    measure_wall_reactions();
+  });
+  stages_.add("time_step", [this] {
+    clipped_ = clip_to_event(adaptive_step(), until_ - time_);
+    if (!(clipped_.dt > 0.0)) fail("the time step fell to zero", 0);
+    step_end_ = clipped_.lands ? until_ : time_ + clipped_.dt;
+  });
+  stages_.add("advance", [this] { advance(clipped_.dt); });
+  stages_.add("check", [this] {
+    update_pressure();
+    update_wall_pressure();
+    check_state();
+    advance_shearing_time(particles_, particles_.shear_rate, config_.materials, clipped_.dt);
+  });
+}
+
 template <int D>
 void WcsphSolver<D>::step(double until) {
   const auto start = std::chrono::steady_clock::now();
   stats_ = StepStats{};
-  for (std::size_t i = 0; i < particles_.size(); ++i)  // walls move with their motion
-    if (const int m = particles_.wall_motion[i]; m >= 0)
-      particles_.velocity[i] =
-          motions_[static_cast<std::size_t>(m)].velocity_at(particles_.position[i]);
-  find_neighbors();
-  const int every = config_.sph.shepard_interval;
-  if (every > 0 && step_ > 0 && step_ % every == 0) shepard_filter();
-  update_pressure();
-  if (slip_.active()) update_wall_pressure();  // the slipping walls' pressure term reads it
-  rates();
-  slip_.update(particles_, search_, kernel_, wall_, config_.run.spacing, density_,
-               velocity_gradient_);
-  accelerations();
-  measure_wall_reactions();
-  const auto clipped = clip_to_event(adaptive_step(), until - time_);
-  if (!(clipped.dt > 0.0)) fail("the time step fell to zero", 0);
-  advance(clipped.dt);
-  update_pressure();
-  update_wall_pressure();
-  check_state();
-  advance_shearing_time(particles_, particles_.shear_rate, config_.materials, clipped.dt);
-  dt_ = clipped.dt;
-  time_ = clipped.lands ? until : time_ + clipped.dt;
+  until_ = until;
+  step_end_ = std::numeric_limits<double>::quiet_NaN();
+  stages_.run([this](std::string_view stage, HookPoint point) {
+    return StageContext<D>{
+        stage, point, step_ + 1, time_, particles_, particles_.position, particles_.velocity};
+  });
+  dt_ = clipped_.dt;
+  time_ = step_end_;
   ++step_;
   stats_.time_step = dt_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

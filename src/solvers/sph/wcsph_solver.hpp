@@ -14,10 +14,14 @@
 //      term is left out of stage 5 and solved here, implicit_viscous_step.hpp), the slip walls'
 //      drag on u, x += dt u, rho += dt drho/dt; walls follow their motion; wall particles take
 //      a pressure for the outputs.
+// The stages' names (docs/stages.md): wall_velocities, neighbors, shepard_filter, pressure,
+// rates, slip_walls, accelerations, time_step, advance, check.
 // Walls are one layer of repulsive particles (the builders' first layer; the method builds
 // no dummy layers). docs/wcsph.md has the choices and the results.
 
+#include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/neighbor_search.hpp"
@@ -32,6 +36,8 @@
 #include "solvers/sph/slip_wall.hpp"
 #include "solvers/sph/sph_params.hpp"
 #include "solvers/sph/tait_eos.hpp"
+#include "solvers/sph/time_step.hpp"
+#include "solvers/step_failure.hpp"
 #include "solvers/stepper.hpp"
 
 namespace freshflow {
@@ -49,8 +55,14 @@ template <int D>
 class WcsphSolver final : public Stepper<D> {
  public:
   WcsphSolver(WcsphConfig config, CaseParticles<D> geometry);
+  WcsphSolver(const WcsphSolver&) = delete;  // the stages point into it
+  WcsphSolver& operator=(const WcsphSolver&) = delete;
 
   void step(double until) override;
+  std::vector<std::string> stage_names() const override { return stages_.names(); }
+  void add_hook(std::string_view stage, HookPoint point, StageHook<D> hook) override {
+    stages_.add_hook(stage, point, std::move(hook));
+  }
   bool adaptive() const override { return true; }
   const Particles<D>& particles() const override { return particles_; }
   double time() const override { return time_; }
@@ -82,7 +94,12 @@ class WcsphSolver final : public Stepper<D> {
   void solve_viscosity(double dt);  // stage 7, sph.viscous_integration = "implicit"
   void check_state() const;
   void set_particle_constants();
-  [[noreturn]] void fail(const std::string& what, std::size_t particle) const;
+  void build_stages();
+  /// The step being taken, its end time once the step is chosen (step_failure.hpp).
+  StepWindow window() const { return {step_ + 1, time_, step_end_}; }
+  [[noreturn]] void fail(const std::string& what, std::size_t particle) const {
+    fail_step(what, window(), particles_, particle);
+  }
 
   WcsphConfig config_;
   Particles<D> particles_;
@@ -107,6 +124,10 @@ class WcsphSolver final : public Stepper<D> {
   long step_ = 0;
   double dt_ = 0.0;
   StepStats stats_;
+  StageList<D> stages_;
+  double until_ = 0.0;  // the driver's next event, for stage "time_step"
+  ClippedStep clipped_{};
+  double step_end_ = std::numeric_limits<double>::quiet_NaN();  // t^n + dt once chosen
 };
 
 }  // namespace freshflow

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "solvers/corrected_gradient.hpp"
 #include "solvers/sph/cubic_spline.hpp"
 #include "solvers/sph/sph_operators.hpp"
 #include "solvers/sph/tait_eos.hpp"
@@ -108,7 +109,7 @@ Eigen::Matrix2d corrected_gradient(const std::vector<Vec<2>>& offsets, const Eig
     moment -= dx * dx * r_ij * grad.transpose();
     flux -= dx * dx * (A * r_ij) * grad.transpose();  // u_i - u_j = A r_ij
   }
-  return flux * sph::resolved_inverse<2>(moment);
+  return flux * resolved_inverse<2>(moment, 1e-2);
 }
 
 TEST(GradientCorrection, ExactForALinearFieldOnALatticeAndAlongARow) {
