@@ -62,6 +62,33 @@ long step_of(const fs::path& p) {
   return std::stol(digits);
 }
 
+/// The method's own part of the solver state: a tag (0 I-MPS, 1 WCSPH), then its fields.
+void put_own_state(io::ByteWriter& w, const std::variant<ImpsOwnState, WcsphOwnState>& own) {
+  w.put(static_cast<std::uint8_t>(own.index()));
+  if (const auto* imps = std::get_if<ImpsOwnState>(&own))
+    w.put(imps->pressure_offset), w.put(imps->pressure_reference);
+  else
+    w.put(std::get<WcsphOwnState>(own).density);
+}
+
+std::variant<ImpsOwnState, WcsphOwnState> get_own_state(io::ByteReader& r,
+                                                        std::uint64_t particles) {
+  const auto tag = r.get<std::uint8_t>();
+  if (tag == 0) {
+    ImpsOwnState imps;
+    r.get(imps.pressure_offset), r.get(imps.pressure_reference);
+    if (imps.pressure_offset.size() != particles)
+      throw std::runtime_error("pressure offsets have the wrong length");
+    return imps;
+  }
+  if (tag != 1) throw std::runtime_error(fmt::format("unknown method tag {}", tag));
+  WcsphOwnState wcsph;
+  r.get(wcsph.density);
+  if (wcsph.density.size() != particles)
+    throw std::runtime_error("the density field has the wrong length");
+  return wcsph;
+}
+
 }  // namespace
 
 template <int D>
@@ -73,7 +100,7 @@ std::string encode_checkpoint(Checkpoint<D>& c) {
     w.put(static_cast<std::uint32_t>(sizeof(array[0])));
     w.put(array);
   });
-  w.put(c.solver.pressure_offset), w.put(c.solver.pressure_reference), w.put(c.solver.density);
+  put_own_state(w, c.solver.own);
   w.put(c.probes);
   put_summary(w, c.summary);
   w.put(c.outputs.timeseries_bytes), w.put(c.outputs.snapshots);
@@ -127,11 +154,7 @@ Checkpoint<D> decode_checkpoint(std::string_view bytes) {
     if (array.size() != h.particles)
       throw std::runtime_error(fmt::format("field '{}' has the wrong length", name));
   });
-  r.get(c.solver.pressure_offset), r.get(c.solver.pressure_reference), r.get(c.solver.density);
-  if (c.solver.pressure_offset.size() != h.particles)
-    throw std::runtime_error("pressure offsets have the wrong length");
-  if (!c.solver.density.empty() && c.solver.density.size() != h.particles)
-    throw std::runtime_error("the density field has the wrong length");
+  c.solver.own = get_own_state(r, h.particles);
   r.get(c.probes);
   get_summary(r, c.summary);
   r.get(c.outputs.timeseries_bytes), r.get(c.outputs.snapshots);

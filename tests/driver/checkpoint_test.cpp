@@ -116,7 +116,10 @@ TEST(Checkpoint, KilledWcsphRunResumesBitIdentical) {
   const auto summary = testing::read_json(run / "summary.json");
   EXPECT_EQ(summary["time_step_min_s"],
             testing::read_json(reference / "summary.json")["time_step_min_s"]);
-  EXPECT_FALSE(read_checkpoint(checkpoint_files(run).back()).solver.density.empty());
+  const auto last = read_checkpoint(checkpoint_files(run).back());
+  const auto* own = std::get_if<WcsphOwnState>(&last.solver.own);
+  ASSERT_NE(own, nullptr) << "a WCSPH run's checkpoint holds its own state";
+  EXPECT_EQ(own->density.size(), last.solver.particles.size());
 }
 
 /// SIGINT/SIGTERM: a checkpoint of the step it stopped at, the exit code, and how to resume.
