@@ -5,9 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string_view>
-#include <variant>
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -76,16 +74,11 @@ ImpsState<D> ImpsSolver<D>::state() const {
 
 template <int D>
 void ImpsSolver<D>::restore(ImpsState<D> state) {
-  auto* own = std::get_if<ImpsOwnState>(&state.own);
-  if (!own || own->pressure_offset.size() != state.particles.size())
-    throw std::runtime_error("the checkpoint holds no I-MPS state (pressure offsets)");
-  particles_ = std::move(state.particles);
-  time_ = state.time;
-  step_ = state.step;
-  pressure_offset_ = std::move(own->pressure_offset);
+  auto own = restore_common<ImpsOwnState>(std::move(state), particles_, time_, step_);
+  pressure_offset_ = std::move(own.pressure_offset);
   pressure_reference_.reset();
-  if (own->pressure_reference >= 0)
-    pressure_reference_ = static_cast<std::size_t>(own->pressure_reference);
+  if (own.pressure_reference >= 0)
+    pressure_reference_ = static_cast<std::size_t>(own.pressure_reference);
   set_particle_constants();  // elementwise from each particle's own type and material
 }
 

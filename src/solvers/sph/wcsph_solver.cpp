@@ -71,13 +71,7 @@ SolverState<D> WcsphSolver<D>::state() const {
 
 template <int D>
 void WcsphSolver<D>::restore(SolverState<D> state) {
-  auto* own = std::get_if<WcsphOwnState>(&state.own);
-  if (!own || own->density.size() != state.particles.size())
-    throw std::runtime_error("the checkpoint holds no WCSPH density field");
-  particles_ = std::move(state.particles);
-  time_ = state.time;
-  step_ = state.step;
-  density_ = std::move(own->density);
+  density_ = restore_common<WcsphOwnState>(std::move(state), particles_, time_, step_).density;
   set_particle_constants();
 }
 
