@@ -23,7 +23,7 @@ import sys
 
 root = pathlib.Path(__file__).resolve().parent.parent
 # What measures the machine rather than the answer.
-SKIPPED = {"wall_time_s", "threads", "seconds_per_step", "wall_seconds_per_simulated_second"}
+SKIPPED = {"wall_time_s", "threads", "time_split_s", "seconds_per_step", "wall_seconds_per_simulated_second"}
 
 
 def case_files(only):

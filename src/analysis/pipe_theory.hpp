@@ -1,5 +1,5 @@
 #pragma once
-// Exact steady flow of the simulated pipe (SPEC.md section 7): a Bingham fluid (mu, tau_b) in a
+// Exact steady flow of the simulated pipe: a Bingham fluid (mu, tau_b) in a
 // vertical 2D channel of half-width R or a circular pipe of radius R, pushed at the mean
 // velocity U, sliding on the wall with the slip law tau_w = k V_s + tau_0 (5.1).
 //

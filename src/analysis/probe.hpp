@@ -1,5 +1,5 @@
 #pragma once
-// Probes measure a run as it goes: they attach to the end of each step (STYLE.md point 8),
+// Probes measure a run as it goes: they attach to the end of each step,
 // add columns to timeseries.csv and headline numbers (with their theory) to summary.json.
 
 #include <filesystem>

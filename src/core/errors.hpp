@@ -1,5 +1,6 @@
 #pragma once
-// The two kinds of failure a user sees, each with its exit code (SPEC.md, "The contract").
+// The two kinds of failure a user sees, each with its exit code (docs/architecture.md, "Exit
+// codes").
 
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Cell-linked neighbour search (SPEC.md section 1), shared by I-MPS and WCSPH.
+// Cell-linked neighbour search, shared by I-MPS and WCSPH.
 //
 // The domain box is fixed when the case is built; cells are half a search radius wide, so the
 // neighbours of a particle lie in the 5^d cells around its own: (5/2)^d radii^d of candidates

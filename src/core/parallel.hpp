@@ -1,5 +1,5 @@
 #pragma once
-// The one parallel primitive (STYLE.md, point 7): the only place that names OpenMP.
+// The one parallel primitive: the only place that names OpenMP.
 // Static scheduling gives each index to the same thread whatever the load, and every loop
 // body writes only its own index, so results do not depend on the thread count.
 

@@ -1,13 +1,16 @@
 #pragma once
-// The particle store: structure of arrays, 2D and 3D from one template (SPEC.md section 1).
+// The particle store: structure of arrays, 2D and 3D from one template.
 //
 // Every per-particle array is listed once in for_each_field(); output, checkpoints and the
-// locality reordering all walk that list, so a new field is added in one place.
+// locality reordering all walk that list, so a new field is added in one place. Beside the
+// arrays the store holds the table of rigid bodies (coarse-aggregate clusters) that its
+// particles' `body` ids index (core/rigid_body.hpp); reordering the particles leaves it as it is.
 
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
+#include "core/rigid_body.hpp"
 #include "core/vec.hpp"
 
 namespace freshflow {
@@ -28,11 +31,12 @@ enum class FieldRole { Value, ParticleIndex };
 /// Where a particle starts: its position, type and (for walls) its layer and motion.
 template <int D>
 struct ParticleSeed {
-  Vec<D> position;
+  Vec<D> position = Vec<D>::Zero();
   ParticleType type = ParticleType::Fluid;
   int wall_layer = -1;   ///< 0 for the wall surface's first layer, k for the k-th dummy layer
   int wall_motion = -1;  ///< index of a prescribed wall motion, -1 for a fixed wall
   int material = 0;      ///< phase index (mortar, CA, ...) into the case's materials
+  int body = -1;         ///< rigid body (index into Particles::bodies), -1 for none
 };
 
 template <int D>
@@ -46,11 +50,13 @@ struct Particles {
   std::vector<std::int32_t> wall_motion;
   std::vector<std::int32_t> pressure_source;  ///< whose pressure a particle takes (dummies)
   std::vector<std::uint8_t> free_surface;
-  std::vector<std::uint8_t> material;
-  std::vector<std::int32_t> body;     ///< rigid cluster index, -1 when none
-  std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
-  std::vector<double> shear_rate;     ///< 1/s, (3.16), as the solver's last viscosity update saw it
-  std::vector<double> viscosity;      ///< Pa s, the law's effective viscosity at that shear rate
+  std::vector<std::uint8_t> material;  ///< the phase: index into the case's materials
+  std::vector<std::int32_t> body;      ///< rigid body index into `bodies`, -1 when none
+  std::vector<double> shearing_time;   ///< s in shear failure so far (VGM's t - t_f, (3.18))
+  std::vector<double> shear_rate;  ///< 1/s, (3.16), as the solver's last viscosity update saw it
+  std::vector<double> viscosity;   ///< Pa s, the law's effective viscosity at that shear rate
+  /// The rigid bodies, indexed by `body`; not a per-particle array.
+  std::vector<RigidBody> bodies;
 
   std::size_t size() const { return position.size(); }
 
@@ -66,7 +72,7 @@ struct Particles {
     pressure_source.push_back(index);
     free_surface.push_back(0);
     material.push_back(static_cast<std::uint8_t>(seed.material));
-    body.push_back(-1);
+    body.push_back(seed.body);
     shearing_time.push_back(0.0);
     shear_rate.push_back(0.0);
     viscosity.push_back(0.0);

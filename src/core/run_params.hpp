@@ -1,5 +1,5 @@
 #pragma once
-// Run control from the case file's `run` section and `gravity` (SPEC.md, "Case-file keys").
+// Run control from the case file's `run` section and `gravity`.
 
 #include <string>
 

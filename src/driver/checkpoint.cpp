@@ -33,6 +33,52 @@ void get_summary(io::ByteReader& r, RunSummary& s) {
   r.get(s.other_seconds), r.get(s.wall_time_s), r.get(s.warnings), r.get(s.time_step_min);
 }
 
+/// A body as 23 doubles: mass, centre, orientation (w, x, y, z), velocity, angular velocity,
+/// inertia (row-major).
+std::vector<double> body_values(const RigidBody& b) {
+  std::vector<double> v{b.mass};
+  for (int a = 0; a < 3; ++a) v.push_back(b.centre[a]);
+  for (double q : {b.orientation.w(), b.orientation.x(), b.orientation.y(), b.orientation.z()})
+    v.push_back(q);
+  for (int a = 0; a < 3; ++a) v.push_back(b.velocity[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(b.angular_velocity[a]);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) v.push_back(b.inertia(r, c));
+  return v;
+}
+
+constexpr std::size_t kBodyValues = 23;
+
+RigidBody body_from(const double* v) {
+  RigidBody b;
+  b.mass = v[0];
+  b.centre = {v[1], v[2], v[3]};
+  b.orientation = Eigen::Quaterniond(v[4], v[5], v[6], v[7]);
+  b.velocity = {v[8], v[9], v[10]};
+  b.angular_velocity = {v[11], v[12], v[13]};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) b.inertia(r, c) = v[14 + 3 * r + c];
+  return b;
+}
+
+void put_bodies(io::ByteWriter& w, const std::vector<RigidBody>& bodies) {
+  std::vector<double> values;
+  for (const auto& b : bodies)
+    for (double v : body_values(b)) values.push_back(v);
+  w.put(values);
+}
+
+std::vector<RigidBody> get_bodies(io::ByteReader& r) {
+  std::vector<double> values;
+  r.get(values);
+  if (values.size() % kBodyValues != 0)
+    throw std::runtime_error("the rigid-body table has a torn record");
+  std::vector<RigidBody> bodies;
+  for (std::size_t k = 0; k < values.size(); k += kBodyValues)
+    bodies.push_back(body_from(values.data() + k));
+  return bodies;
+}
+
 /// The fixed-size header in front of the payload.
 struct Header {
   char magic[8];
@@ -73,6 +119,7 @@ std::string encode_checkpoint(Checkpoint<D>& c) {
     w.put(static_cast<std::uint32_t>(sizeof(array[0])));
     w.put(array);
   });
+  put_bodies(w, p.bodies);
   w.put(c.solver.pressure_offset), w.put(c.solver.pressure_reference), w.put(c.solver.density);
   w.put(c.probes);
   put_summary(w, c.summary);
@@ -127,6 +174,11 @@ Checkpoint<D> decode_checkpoint(std::string_view bytes) {
     if (array.size() != h.particles)
       throw std::runtime_error(fmt::format("field '{}' has the wrong length", name));
   });
+  c.solver.particles.bodies = get_bodies(r);
+  for (auto b : c.solver.particles.body)
+    if (b >= static_cast<std::int32_t>(c.solver.particles.bodies.size()))
+      throw std::runtime_error(fmt::format("a particle of body {} beyond the table's {} bodies", b,
+                                           c.solver.particles.bodies.size()));
   r.get(c.solver.pressure_offset), r.get(c.solver.pressure_reference), r.get(c.solver.density);
   if (c.solver.pressure_offset.size() != h.particles)
     throw std::runtime_error("pressure offsets have the wrong length");

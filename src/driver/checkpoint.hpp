@@ -27,8 +27,8 @@ struct Checkpoint {
 
 /// The header's magic and format version; a file with either different is not read.
 inline constexpr char kCheckpointMagic[8] = {'F', 'F', 'L', 'O', 'W', 'C', 'K', 'P'};
-inline constexpr std::uint32_t kCheckpointVersion =
-    4;  // 2: WCSPH density, step minimum; 3: shearing time; 4: shear rate, viscosity
+// 2: WCSPH density, step minimum; 3: shearing time; 4: shear rate, viscosity; 5: rigid bodies
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 /// The file's bytes: header (magic, version, dimension, particle count, step, time, payload
 /// size, FNV-1a of the payload), then the payload. `c` is not changed (for_each_field is

@@ -1,6 +1,7 @@
 #pragma once
 // SIGINT and SIGTERM during a run: the handler only records the signal; the time loop looks at
-// it after each step, writes a checkpoint and ends with 130 or 143 (SPEC.md "The contract").
+// it after each step, writes a checkpoint and ends with 130 or 143 (docs/architecture.md, "Exit
+// codes").
 
 #include <csignal>
 

@@ -1,6 +1,6 @@
 #pragma once
 // `freshflow run`: reads the case, builds the particles, runs the solver's time loop and writes
-// the run directory (SPEC.md "How a person drives it"):
+// the run directory (docs/architecture.md, "The run directory"):
 //   case.toml (resolved), summary.json, timeseries.csv, particles.pvd + vtk/*.vtu, log.txt.
 // Bad input is found before anything is written; a failed run keeps what it wrote, its last
 // good checkpoint included, and `--resume DIR` continues from it (docs/checkpoints.md).

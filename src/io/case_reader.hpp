@@ -1,5 +1,5 @@
 #pragma once
-// Strict, typed reading of a TOML case file (SPEC.md "Case files"; STYLE.md points 3 and 9).
+// Strict, typed reading of a TOML case file.
 //
 // Every key is read through one of the typed accessors below, which checks the type and the
 // range, fills in the default, and records the value in the resolved case. finish() then

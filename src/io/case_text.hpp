@@ -1,5 +1,5 @@
 #pragma once
-// What the case reader refuses before the TOML parser sees the text (issue 6, the fuzz target
+// What the case reader refuses before the TOML parser sees the text (the fuzz target
 // fuzz/case_reader_fuzz.cpp found why).
 //
 // A case file's keys and values are ASCII (numbers, key words); other characters may stand in

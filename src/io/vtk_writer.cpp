@@ -78,6 +78,8 @@ std::string vtu_document(const Particles<D>& p) {
                     }));
   doc += data_array("UInt8", "free_surface", 1, p.free_surface);
   doc += data_array("Int32", "wall_layer", 1, p.wall_layer);
+  doc += data_array("UInt8", "phase", 1, p.material);
+  doc += data_array("Int32", "body", 1, p.body);
   doc += data_array("Float64", "shearing_time", 1, p.shearing_time);
   doc += data_array("Float64", "shear_rate", 1, p.shear_rate);
   doc += data_array("Float64", "viscosity", 1, p.viscosity);

@@ -8,7 +8,7 @@
 
 namespace freshflow::pumping {
 
-/// Flag names (SPEC.md, "The contract"): error messages name the flag.
+/// Flag names: error messages name the flag.
 namespace flags {
 inline constexpr const char* kDensity = "--density";
 inline constexpr const char* kPlasticViscosity = "--plastic-viscosity";

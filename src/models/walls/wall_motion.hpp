@@ -1,5 +1,5 @@
 #pragma once
-// Prescribed motion of a wall (SPEC.md section 1): fixed, translating (a piston) or rotating
+// Prescribed motion of a wall: fixed, translating (a piston) or rotating
 // about an axis along z through `centre` (a cylinder of a Taylor-Couette cell). Moving walls
 // are no-slip: their particles carry the wall's velocity.
 
