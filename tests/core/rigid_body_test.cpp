@@ -96,7 +96,7 @@ Particles<3> particles_with_a_body() {
 TEST(RigidBody, TheTableRoundTripsThroughACheckpoint) {
   Checkpoint<3> c;
   c.solver.particles = particles_with_a_body();
-  c.solver.pressure_offset.assign(c.solver.particles.size(), 0.0);
+  c.solver.own = ImpsOwnState{std::vector<double>(c.solver.particles.size(), 0.0)};
   const auto back = decode_checkpoint<3>(encode_checkpoint(c));
   ASSERT_EQ(back.solver.particles.bodies.size(), 1u);
   const auto &a = c.solver.particles.bodies[0], &b = back.solver.particles.bodies[0];
@@ -114,7 +114,7 @@ TEST(RigidBody, ACheckpointWhoseParticlesNameAMissingBodyIsRefused) {
   Checkpoint<3> c;
   c.solver.particles = particles_with_a_body();
   c.solver.particles.bodies.clear();
-  c.solver.pressure_offset.assign(c.solver.particles.size(), 0.0);
+  c.solver.own = ImpsOwnState{std::vector<double>(c.solver.particles.size(), 0.0)};
   EXPECT_THROW(decode_checkpoint<3>(encode_checkpoint(c)), std::runtime_error);
 }
 
