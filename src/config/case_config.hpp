@@ -1,15 +1,11 @@
 #pragma once
-// The typed case: what `freshflow run` builds from a case file (SPEC.md "Case-file keys").
+// The typed case: what `freshflow run` builds from a case file (its parts read themselves: docs/extending.md).
 
+#include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include "cases/column.hpp"
-#include "cases/dam_break.hpp"
-#include "cases/lflow.hpp"
-#include "cases/pipe.hpp"
-#include "cases/taylor_couette.hpp"
+#include "cases/geometry.hpp"
 #include "core/run_params.hpp"
 #include "io/case_reader.hpp"
 #include "linalg/sparse_solver.hpp"
@@ -23,9 +19,6 @@ namespace freshflow::config {
 using io::CaseReader;
 using io::Limits;
 
-using GeometryParams =
-    std::variant<ColumnParams, DamBreakParams, TaylorCouetteParams, PipeParams, LFlowParams>;
-
 struct CaseConfig {
   RunParams run;
   Material material;
@@ -34,12 +27,20 @@ struct CaseConfig {
   SphParams sph;
   linalg::SparseSolverParams viscosity_solver;
   linalg::SparseSolverParams pressure_solver;
-  GeometryParams geometry;
+  std::shared_ptr<const Geometry> geometry;  ///< the `geometry.kind` read (cases/registry.hpp)
   std::string geometry_kind;
+  /// Keys of a law or geometry other than the chosen one, ignored: logged and listed in
+  /// summary.json `warnings`.
+  std::vector<std::string> warnings;
 };
 
 /// Reads and validates the whole case; throws InputError naming the first bad key.
-/// Unknown keys are rejected (reader.finish()).
+/// Unknown keys are rejected (reader.finish()); another law's or geometry's are warned of.
 CaseConfig read_case(CaseReader& reader);
+
+/// What the geometry reads and builds against: the run, the material, the wall's slip law, the
+/// stress probes' stencil radius and the wall layers the method needs (I-MPS enough to cover
+/// its largest radius, thesis 3.3; WCSPH one layer of repulsive particles).
+CaseContext context(const CaseConfig& config);
 
 }  // namespace freshflow::config

@@ -12,17 +12,9 @@
 
 namespace freshflow {
 
-/// Wall layers a method's geometry is built with: I-MPS enough to cover its largest radius
-/// (thesis 3.3), WCSPH one layer of repulsive particles.
-int wall_layers_for_method(const config::CaseConfig& config);
-
-/// The characteristic length L of (3.31)/(3.34) for the case's geometry: the fluid height of a
-/// column, the column height of a dam break; 0 for a Taylor-Couette cell (no gravity in its
-/// plane: c0 is then ten times the fastest wall's speed). docs/wcsph.md.
-double characteristic_length(const config::CaseConfig& config);
-
-/// The WCSPH sound speed c0: `sph.sound_speed`, else sqrt(200 g L) (3.31), else (no gravity)
-/// ten times the fastest wall's speed, so that the wall's Mach number is 0.1.
+/// The WCSPH sound speed c0: `sph.sound_speed`, else sqrt(200 g L) (3.31) with the geometry's
+/// characteristic length L, else (no gravity) ten times the geometry's fastest wall speed, so
+/// that the wall's Mach number is 0.1 (docs/wcsph.md).
 double wcsph_sound_speed(const config::CaseConfig& config, double gravity);
 
 /// The stepper for `run.method`; for WCSPH it appends its applicability probe to `probes`.

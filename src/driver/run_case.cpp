@@ -10,11 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "cases/column.hpp"
-#include "cases/dam_break_probe.hpp"
-#include "cases/lflow.hpp"
-#include "cases/pipe.hpp"
-#include "cases/taylor_couette.hpp"
 #include "config/case_config.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
@@ -32,62 +27,14 @@ template <int D>
 struct BuiltCase {
   CaseParticles<D> particles;
   std::vector<std::unique_ptr<Probe<D>>> probes;
-  RunParams run;  ///< the case's run parameters, as the geometry adjusts them
+  RunParams run;  ///< the case's run parameters, with the gravity the geometry runs with
 };
-
-CouetteCell couette_cell(const TaylorCouetteParams& p, const Material& m) {
-  CouetteCell cell{p.inner_radius, p.outer_radius, p.inner_omega, p.outer_omega,
-                   plastic_viscosity(m.rheology)};
-  if (const auto* b = std::get_if<RegularizedBingham>(&m.rheology))
-    cell.yield_stress = b->p.yield_stress, cell.regularization = b->p.regularization;
-  return cell;
-}
-
-/// The exact theory's description of the simulated pipe.
-template <int D>
-PipeCell pipe_cell(const PipeParams& p, const config::CaseConfig& config) {
-  PipeCell cell;
-  cell.dimension = D;
-  cell.radius = simulated_pipe_radius<D>(p, config.run.spacing);
-  cell.fill_length = p.fill_length;
-  cell.density = config.material.density;
-  cell.gravity = config.run.gravity;
-  cell.piston_speed = p.piston_speed();
-  cell.plastic_viscosity = plastic_viscosity(config.material.rheology);
-  if (const auto* b = std::get_if<RegularizedBingham>(&config.material.rheology))
-    cell.yield_stress = b->p.yield_stress;
-  cell.slips = config.wall.active();
-  cell.viscous_constant = config.wall.viscous_constant;
-  cell.slip_yield_stress = config.wall.yield_stress;
-  return cell;
-}
 
 template <int D>
 BuiltCase<D> build_case(const config::CaseConfig& config) {
-  const int layers = wall_layers_for_method(config);
-  BuiltCase<D> built;
-  built.run = config.run;
-  if (const auto* column = std::get_if<ColumnParams>(&config.geometry)) {
-    built.particles = build_column<D>(*column, config.run.spacing, layers);
-    built.probes.push_back(
-        make_column_probe<D>(*column, config.material.density, config.run.gravity));
-  } else if (const auto* tc = std::get_if<TaylorCouetteParams>(&config.geometry)) {
-    built.particles = build_taylor_couette<D>(*tc, config.run.spacing, layers);
-    built.probes.push_back(
-        make_taylor_couette_probe<D>(*tc, couette_cell(*tc, config.material),
-                                     {config.material.rheology, config.mps.number_density_radius}));
-    built.run.gravity = 0.0;  // 2D is the horizontal plane
-  } else if (const auto* dam = std::get_if<DamBreakParams>(&config.geometry)) {
-    built.particles = build_dam_break<D>(*dam, config.run.spacing, layers);
-    built.probes.push_back(make_dam_break_probe<D>(*dam));
-  } else if (const auto* pipe = std::get_if<PipeParams>(&config.geometry)) {
-    built.particles = build_pipe<D>(*pipe, config.run.end_time, config.run.spacing, layers);
-    built.probes.push_back(make_pipe_probe<D>(*pipe, PipeTheory(pipe_cell<D>(*pipe, config))));
-  } else if (const auto* lflow = std::get_if<LFlowParams>(&config.geometry)) {
-    built.particles = build_lflow<D>(*lflow, config.run.spacing, layers);
-    built.probes.push_back(make_lflow_probe<D>(
-        *lflow, unloaded_yield_stress(config.material.rheology), config.material.density));
-  }
+  auto geometry = config.geometry->build<D>(config::context(config));
+  BuiltCase<D> built{std::move(geometry.particles), std::move(geometry.probes), config.run};
+  built.run.gravity = config.geometry->gravity(config.run.gravity);
   return built;
 }
 
@@ -152,6 +99,7 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
   const fs::path dir = resuming ? fs::path(options.resume_dir) : prepare_directory(options);
   RunOutputs<D> out(dir, reader.resolved_text(), options.interactive, config.run.end_time);
   for (const auto& r : rejected) out.log(fmt::format("checkpoint not used: {}", r));
+  for (const auto& w : config.warnings) out.log("warning: " + w);
   out.log(fmt::format("freshflow {} | case {} | {}D {} | geometry {}", FRESHFLOW_VERSION,
                       resuming ? (dir / "case.toml").string() : options.case_path, D,
                       config.run.method, config.geometry_kind));
@@ -218,6 +166,7 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
     summary.wall_time_s = wall_time();
     RunSummary s = summary;
     for (auto& w : current_warnings()) s.warnings.push_back(std::move(w));
+    for (const auto& w : config.warnings) s.warnings.push_back(w);  // the case file's, last
     out.finish(s, view(), built.probes, thread_count(), end, message);
   };
   fs::path last_checkpoint;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "core/errors.hpp"
 #include "io/case_text.hpp"
@@ -283,23 +284,58 @@ void CaseReader::ignore(const std::string& key) {
   used_.insert(key);
 }
 
-void CaseReader::finish() const {
+void CaseReader::set_aside(const std::string& key, const std::string& owner) {
+  set_aside_.emplace(key, owner);
+}
+
+namespace {
+
+/// The entry of `entries` (keys or sections) that is `key` or a section holding it.
+template <class Entries>
+auto covering(const Entries& entries, const std::string& key) {
+  for (auto it = entries.begin(); it != entries.end(); ++it) {
+    const std::string& entry = [&]() -> const std::string& {
+      if constexpr (std::is_same_v<Entries, std::set<std::string>>)
+        return *it;
+      else
+        return it->first;
+    }();
+    if (entry == key || key.rfind(entry + ".", 0) == 0) return it;
+  }
+  return entries.end();
+}
+
+}  // namespace
+
+std::vector<std::string> CaseReader::finish() const {
   std::vector<std::string> keys;
   collect_leaf_keys(input_, "", keys);
+  std::vector<std::pair<std::string, std::vector<std::string>>> aside;  // owner, its keys
   for (const auto& key : keys) {
-    bool known = used_.count(key) > 0;
-    for (const auto& u : used_)  // an ignored section covers its keys
-      if (!known && key.rfind(u + ".", 0) == 0) known = true;
-    if (known) continue;
+    if (covering(used_, key) != used_.end()) continue;  // read, or in an ignored section
+    if (const auto owner = covering(set_aside_, key); owner != set_aside_.end()) {
+      auto group = std::find_if(aside.begin(), aside.end(),
+                                [&](const auto& g) { return g.first == owner->second; });
+      if (group == aside.end()) group = aside.insert(aside.end(), {owner->second, {}});
+      group->second.push_back(key);
+      continue;
+    }
     std::string best;
     std::size_t best_distance = 4;
-    for (const auto& u : used_) {
-      const auto d = edit_distance(key, u);
-      if (d < best_distance) best_distance = d, best = u;
-    }
+    auto consider = [&](const std::string& candidate) {
+      const auto d = edit_distance(key, candidate);
+      if (d < best_distance) best_distance = d, best = candidate;
+    };
+    for (const auto& u : used_) consider(u);
+    for (const auto& [aside, owner] : set_aside_) consider(aside);
     throw InputError(
         key, best.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", best));
   }
+  std::vector<std::string> warnings;
+  for (const auto& [owner, owned] : aside)
+    warnings.push_back(fmt::format("{} belong{} to {}: ignored", fmt::join(owned, ", "),
+                                   owned.size() > 1 ? "" : "s", owner));
+  return warnings;
 }
 
 std::string CaseReader::resolved_text() const {

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -67,8 +68,15 @@ class CaseReader {
 
   bool has(const std::string& key) const;
 
-  /// Rejects the first key that was never read, naming it.
-  void finish() const;
+  /// Marks `key` (a key, or a whole section) as belonging to `owner`, a law or geometry the
+  /// case did not choose, e.g. `the rheology law "bingham", not the chosen "newtonian"`: an
+  /// unread key there is accepted with a warning instead of being rejected.
+  void set_aside(const std::string& key, const std::string& owner);
+
+  /// Rejects the first key that was neither read nor set aside, naming it and the nearest
+  /// known key; returns one warning per set-aside key the case holds ("KEY belongs to OWNER:
+  /// ignored").
+  std::vector<std::string> finish() const;
 
   /// The case with every default filled in, as TOML text.
   std::string resolved_text() const;
@@ -81,6 +89,7 @@ class CaseReader {
   toml::table input_;
   toml::table resolved_;
   std::set<std::string> used_;
+  std::map<std::string, std::string> set_aside_;  ///< key or section -> its owner
 };
 
 }  // namespace freshflow::io

@@ -9,7 +9,7 @@
 #include <map>
 #include <sstream>
 
-#include "cases/dam_break_probe.hpp"
+#include "cases/dam_break/dam_break_probe.hpp"
 #include "support/cli.hpp"
 #include "support/timeseries.hpp"
 

@@ -2,7 +2,7 @@
 // stop rule ends the run, and the walls' resistance orders the run-out (no-slip < Murata's slip
 // < frictionless) as the physics demands.
 
-#include "cases/lflow.hpp"
+#include "cases/lflow/lflow.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "cases/column.hpp"
+#include "cases/column/column.hpp"
 #include "cases/container.hpp"
 #include "solvers/mps/imps_solver.hpp"
 

@@ -18,6 +18,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/parameter_schema.hpp"
+#include "models/rheology/rheology_point.hpp"
+
 namespace freshflow {
 
 struct Vgm {
@@ -30,8 +33,23 @@ struct Vgm {
     double phi = 0.0;                 ///< mean inter-particle friction angle, rad
     double c_w1 = 0.0;                ///< shear resistance from the water's surface tension, Pa
     bool pressure_dependence = true;  ///< sigma_n = the local pressure (else 0)
+    bool operator==(const Params&) const = default;
   };
   Params p;
+  bool operator==(const Vgm&) const = default;
+
+  /// `material.vgm.*` with Table 3.3's names: mu0 (Pa s, > 0), gamma_dot_f (1/s, > 0), kappa
+  /// (>= 0), theta_f and phi (rad, in [0, pi/2]), c_w1 (Pa, >= 0), pressure_dependence
+  /// (boolean, default true).
+  static io::Schema schema();
+  /// Reads the schema and checks theta_f + phi < pi/2, so that tan(theta + phi) is finite.
+  static Vgm read(io::CaseReader& reader);
+  static Vgm from_values(const std::vector<double>& v) {
+    return {{v.at(0), v.at(1), v.at(2), v.at(3), v.at(4), v.at(5), v.at(6) != 0.0}};
+  }
+  std::vector<double> values() const {
+    return {p.mu0, p.gamma_dot_f, p.kappa, p.theta_f, p.phi, p.c_w1, p.pressure_dependence ? 1.0 : 0.0};
+  }
 
   /// The contact angle theta after `shearing_time` s in shear failure at `shear_rate`.
   double contact_angle(double shear_rate, double shearing_time) const {
@@ -51,6 +69,15 @@ struct Vgm {
   double stress(double shear_rate, double pressure, double shearing_time) const {
     return viscosity(shear_rate, pressure, shearing_time) * shear_rate;
   }
+  double viscosity(const RheologyPoint& at) const {
+    return viscosity(at.shear_rate, at.pressure, at.shearing_time);
+  }
+  /// mu0: the viscosity's high-shear part, mu0 / cos(theta) -> mu0 as the contact angle decays.
+  double plastic_viscosity() const { return p.mu0; }
+  /// tau_f of (3.19) at zero normal stress: C_w1.
+  double unloaded_yield_stress() const { return p.c_w1; }
+  /// VGM regularizes its threshold by its own pre-yield branch, not by beta of (3.17).
+  double regularization() const { return 0.0; }
   /// Whether a particle at `shear_rate` is in shear failure (its shearing clock runs).
   bool fails(double shear_rate) const { return shear_rate >= p.gamma_dot_f; }
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Wall slip laws (SPEC.md section 5): Murata's boundary slippage resistance (3.20) for mortar
+// Wall slip laws (the laws as types, with their names and keys: slip_laws.hpp): Murata's boundary slippage resistance (3.20) for mortar
 // in the L-box and the tribological slip-layer law (5.1) for pipes are one law,
 //
 //   tau = k V + tau_0   while the driving stress exceeds tau_0, V = 0 below it,
@@ -14,7 +14,6 @@
 // which is what the thesis's L-flow runs "without BSR" amount to (docs/lflow.md).
 
 #include <algorithm>
-#include <string>
 
 namespace freshflow {
 
@@ -28,6 +27,7 @@ struct WallSlip {
   double regularization_velocity = 1e-4;
 
   bool active() const { return law != Law::None; }
+  bool operator==(const WallSlip&) const = default;
 
   /// k_eff (Pa s/m): the traction divided by the sliding speed V = |u_t| >= 0.
   double traction_coefficient(double sliding_speed) const {
@@ -39,18 +39,5 @@ struct WallSlip {
     return traction_coefficient(sliding_speed) * sliding_speed;
   }
 };
-
-inline std::string to_string(WallSlip::Law law) {
-  switch (law) {
-    case WallSlip::Law::Murata:
-      return "murata";
-    case WallSlip::Law::Tribological:
-      return "tribological";
-    case WallSlip::Law::Free:
-      return "free";
-    default:
-      return "none";
-  }
-}
 
 }  // namespace freshflow

@@ -12,8 +12,8 @@
 
 #include <cmath>
 
-#include "cases/lflow.hpp"
-#include "cases/pipe.hpp"
+#include "cases/lflow/lflow.hpp"
+#include "cases/pipe/pipe.hpp"
 #include "support/slip_laws.hpp"
 
 namespace freshflow {

@@ -1,4 +1,4 @@
-#include "cases/column.hpp"
+#include "cases/column/column.hpp"
 
 #include <cmath>
 

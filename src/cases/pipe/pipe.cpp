@@ -1,4 +1,4 @@
-#include "cases/pipe.hpp"
+#include "cases/pipe/pipe.hpp"
 
 #include <array>
 #include <cmath>

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "cases/dam_break_probe.hpp"
-#include "cases/lflow.hpp"
+#include "cases/dam_break/dam_break_probe.hpp"
+#include "cases/lflow/lflow.hpp"
 
 namespace freshflow {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cases/pipe.hpp"
+#include "cases/pipe/pipe.hpp"
 #include "io/atomic_file.hpp"
 
 namespace freshflow {

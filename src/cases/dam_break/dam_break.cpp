@@ -1,4 +1,4 @@
-#include "cases/dam_break.hpp"
+#include "cases/dam_break/dam_break.hpp"
 
 namespace freshflow {
 

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "analysis/probe.hpp"
-#include "cases/dam_break.hpp"
+#include "cases/dam_break/dam_break.hpp"
 
 namespace freshflow {
 

@@ -1,4 +1,4 @@
-#include "cases/dam_break_probe.hpp"
+#include "cases/dam_break/dam_break_probe.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -2,7 +2,7 @@
 // Geometry `dam_break`: a fluid column against the left wall of an open tank, released at t = 0
 // (Martin & Moyce 1952; docs/dam_break.md).
 
-#include "cases/column.hpp"
+#include "cases/column/column.hpp"
 
 namespace freshflow {
 

@@ -1,4 +1,4 @@
-#include "cases/taylor_couette.hpp"
+#include "cases/taylor_couette/taylor_couette.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "cases/lflow.hpp"
+#include "cases/lflow/lflow.hpp"
 
 #include <algorithm>
 #include <array>
