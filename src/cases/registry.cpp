@@ -50,8 +50,8 @@ std::unique_ptr<const Geometry> read_geometry(io::CaseReader& reader, const Case
   kind = reader.choice("geometry.kind", names);
   for (const auto& k : geometry_kinds())
     if (k.name != kind)
-      reader.set_aside(k.name, fmt::format("the geometry \"{}\", not the chosen \"{}\"", k.name,
-                                           kind));
+      reader.set_aside(k.name,
+                       fmt::format("the geometry \"{}\", not the chosen \"{}\"", k.name, kind));
   const auto chosen = std::find(names.begin(), names.end(), kind) - names.begin();
   return geometry_kinds()[chosen].read(reader, context);
 }

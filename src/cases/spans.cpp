@@ -17,9 +17,9 @@ void check_span(const std::string& key, double length, double spacing, bool whol
                                  "are needed across",
                                  what, length, cells, spacing));
   if (whole && std::abs(cells - std::round(cells)) > 1e-6 * cells)
-    throw InputError(key,
-                     fmt::format("{}{:g} m is not a whole number of spacings ({:.4g} x {:g} m)",
-                                 what, length, cells, spacing));
+    throw InputError(
+        key, fmt::format("{}{:g} m is not a whole number of spacings ({:.4g} x {:g} m)", what,
+                         length, cells, spacing));
 }
 
 double read_span(io::CaseReader& reader, const std::string& key, double spacing,

@@ -1,5 +1,6 @@
 #pragma once
-// The typed case: what `freshflow run` builds from a case file (its parts read themselves: docs/extending.md).
+// The typed case: what `freshflow run` builds from a case file (its parts read themselves:
+// docs/extending.md).
 
 #include <memory>
 #include <string>

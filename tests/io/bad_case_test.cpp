@@ -117,7 +117,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_rheology", "material.rheology=honey", "material.rheology"},
         BadCase{"unknown_preconditioner", "solver.pressure.preconditioner=multigrid",
                 "solver.pressure.preconditioner"},
-        BadCase{"unknown_section", "pipe.diameter=0.1", "pipe.diameter"},
+        BadCase{"unknown_section", "tower.height=0.1", "tower.height"},
+        BadCase{"misspelt_key_of_the_law", "material.plastic_viscosty=2",
+                "did you mean "
+                "'material.plastic_viscosity'?"},
+        BadCase{"misspelt_key_of_another_law", "material.yeild_stress=5",
+                "did you mean "
+                "'material.yield_stress'?"},
+        BadCase{"misspelt_key_of_the_geometry", "column.widht=0.06",
+                "did you mean "
+                "'column.width'?"},
         BadCase{"cg_with_implicit_ghosts",
                 std::string(kGoodCase) +
                     "[mps]\nno_slip_ghosts = \"implicit\"\n[solver.viscosity]\nmethod = \"cg\"\n",
@@ -181,6 +190,64 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"lflow_overfilled", vgm_case("kappa = 1.9\ntheta_f = 0.132\n" + kVgmRest, "0.8"),
                 "lflow.fill_height"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+/// Keys of a law or geometry the case did not choose: the run goes on without them, and says
+/// which law or geometry they belong to in log.txt and summary.json `warnings`.
+struct SetAsideKey {
+  const char* name;
+  std::string assignment;  ///< --set on the good column case
+  std::string warning;     ///< what the warning must say
+};
+
+class SetAsideKeyTest : public ::testing::TestWithParam<SetAsideKey> {};
+
+TEST_P(SetAsideKeyTest, RunsAndWarnsNamingItsOwner) {
+  const auto& key = GetParam();
+  ScratchDir scratch(std::string("aside_") + key.name);
+  const auto file = scratch.write("case.toml", kGoodCase);
+  const auto out = scratch / "run";
+  const auto result = testing::run_freshflow(
+      "run " + file.string() + " --set '" + key.assignment + "' --out " + out.string(), scratch);
+  ASSERT_EQ(result.code, 0) << result.err;
+  const auto summary = testing::read_json(out / "summary.json");
+  std::string listed;
+  for (const auto& w : summary["warnings"]) listed += w.get<std::string>() + "\n";
+  EXPECT_NE(listed.find(key.warning), std::string::npos) << listed;
+  EXPECT_NE(testing::slurp(out / "log.txt").find("warning: " + key.warning), std::string::npos);
+  const auto resolved = toml::parse_file((out / "case.toml").string());
+  const auto name = key.assignment.substr(0, key.assignment.find('='));
+  EXPECT_FALSE(resolved.at_path(name)) << name << ": an ignored key is not in the resolved case";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Keys, SetAsideKeyTest,
+    ::testing::Values(
+        SetAsideKey{"other_geometry", "pipe.diameter=0.1",
+                    "pipe.diameter belongs to the geometry \"pipe\", not the chosen \"column\": "
+                    "ignored"},
+        SetAsideKey{"other_rheology", "material.yield_stress=50",
+                    "material.yield_stress belongs to the rheology law \"bingham\", not the "
+                    "chosen \"newtonian\": ignored"},
+        SetAsideKey{"vgm_constant", "material.vgm.c_w1=198",
+                    "material.vgm.c_w1 belongs to the rheology law \"vgm\""}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(BadCase, SwitchingTheLawOfACaseFileWithSeveralLawsRuns) {
+  // The thesis's L-flow cases hold Bingham's and VGM's constants; either law runs from them.
+  ScratchDir scratch("aside_switch_law");
+  const auto result =
+      testing::run_freshflow("run " + testing::source_path("cases/thesis/lflow_s1_h25.toml") +
+                                 " --set run.dimension=2 --set material.rheology=newtonian --set "
+                                 "run.end_time=0.002 --out " +
+                                 (scratch / "run").string(),
+                             scratch);
+  ASSERT_EQ(result.code, 0) << result.err;
+  const auto log = testing::slurp(scratch / "run/log.txt");
+  EXPECT_NE(log.find("material.yield_stress belongs to the rheology law \"bingham\""),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("material.vgm.c_w1"), std::string::npos) << log;
+}
 
 TEST(BadCase, UnreadableFileIsNamed) {
   ScratchDir scratch("bad_missing_file");

@@ -22,8 +22,8 @@ class LFlow final : public DimensionalGeometry<LFlow> {
   BuiltGeometry<D> build_in(const CaseContext& c) const {
     BuiltGeometry<D> built;
     built.particles = build_lflow<D>(p_, c.run.spacing, c.wall_layers);
-    built.probes.push_back(make_lflow_probe<D>(p_, unloaded_yield_stress(c.material.rheology),
-                                               c.material.density));
+    built.probes.push_back(
+        make_lflow_probe<D>(p_, unloaded_yield_stress(c.material.rheology), c.material.density));
     return built;
   }
 

@@ -72,8 +72,7 @@ std::unique_ptr<const Geometry> read_pipe(io::CaseReader& r, const CaseContext& 
       throw InputError("pipe.length",
                        fmt::format("{:g} m cannot hold the fill ({:g} m) and the piston's travel "
                                    "({:g} m in run.end_time = {:g} s)",
-                                   *length, p.fill_length, needed - p.fill_length,
-                                   c.run.end_time));
+                                   *length, p.fill_length, needed - p.fill_length, c.run.end_time));
     p.length = *length;
   }
   p.probe_heights = r.real_list("pipe.probe_heights", p.probe_heights, Limits::positive(), "m");

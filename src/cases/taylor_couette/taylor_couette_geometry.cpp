@@ -40,8 +40,7 @@ class TaylorCouette final : public DimensionalGeometry<TaylorCouette> {
     BuiltGeometry<D> built;
     built.particles = build_taylor_couette<D>(p_, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_taylor_couette_probe<D>(
-        p_, couette_cell(p_, c.material.rheology),
-        {c.material.rheology, c.number_density_radius}));
+        p_, couette_cell(p_, c.material.rheology), {c.material.rheology, c.number_density_radius}));
     return built;
   }
 

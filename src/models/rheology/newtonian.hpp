@@ -28,6 +28,8 @@ struct Newtonian {
   double unloaded_yield_stress() const { return 0.0; }
   /// No regularized threshold (beta of (3.17) is meaningless without one).
   double regularization() const { return 0.0; }
+  /// The same law with unloaded yield stress 0 (a Newtonian fluid has none to change).
+  Newtonian without_yield_stress() const { return *this; }
 };
 
 }  // namespace freshflow

@@ -28,7 +28,9 @@ struct RegularizedBingham {
   static RegularizedBingham from_values(const std::vector<double>& v) {
     return {{v.at(0), v.at(1), v.at(2)}};
   }
-  std::vector<double> values() const { return {p.plastic_viscosity, p.yield_stress, p.regularization}; }
+  std::vector<double> values() const {
+    return {p.plastic_viscosity, p.yield_stress, p.regularization};
+  }
 
   double viscosity(double shear_rate) const {
     const double x = p.regularization * shear_rate;
@@ -43,6 +45,12 @@ struct RegularizedBingham {
   double unloaded_yield_stress() const { return p.yield_stress; }
   /// beta of (3.17), s.
   double regularization() const { return p.regularization; }
+  /// The same law with tau_b = 0: Newtonian mu_b.
+  RegularizedBingham without_yield_stress() const {
+    RegularizedBingham law = *this;
+    law.p.yield_stress = 0.0;
+    return law;
+  }
 };
 
 }  // namespace freshflow

@@ -48,7 +48,8 @@ struct Vgm {
     return {{v.at(0), v.at(1), v.at(2), v.at(3), v.at(4), v.at(5), v.at(6) != 0.0}};
   }
   std::vector<double> values() const {
-    return {p.mu0, p.gamma_dot_f, p.kappa, p.theta_f, p.phi, p.c_w1, p.pressure_dependence ? 1.0 : 0.0};
+    return {
+        p.mu0, p.gamma_dot_f, p.kappa, p.theta_f, p.phi, p.c_w1, p.pressure_dependence ? 1.0 : 0.0};
   }
 
   /// The contact angle theta after `shearing_time` s in shear failure at `shear_rate`.
@@ -78,6 +79,12 @@ struct Vgm {
   double unloaded_yield_stress() const { return p.c_w1; }
   /// VGM regularizes its threshold by its own pre-yield branch, not by beta of (3.17).
   double regularization() const { return 0.0; }
+  /// The same law with C_w1 = 0.
+  Vgm without_yield_stress() const {
+    Vgm law = *this;
+    law.p.c_w1 = 0.0;
+    return law;
+  }
   /// Whether a particle at `shear_rate` is in shear failure (its shearing clock runs).
   bool fails(double shear_rate) const { return shear_rate >= p.gamma_dot_f; }
 };

@@ -71,7 +71,8 @@ template <class F>
 void for_each_slip_law(F&& f) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (f(std::variant_alternative_t<I, SlipLaws>{}), ...);
-  }(std::make_index_sequence<std::variant_size_v<SlipLaws>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<SlipLaws>>{});
 }
 
 /// The name of `law` in the case file.

@@ -1,6 +1,7 @@
 #pragma once
-// Wall slip laws (the laws as types, with their names and keys: slip_laws.hpp): Murata's boundary slippage resistance (3.20) for mortar
-// in the L-box and the tribological slip-layer law (5.1) for pipes are one law,
+// Wall slip laws (the laws as types, with their names and keys: slip_laws.hpp): Murata's boundary
+// slippage resistance (3.20) for mortar in the L-box and the tribological slip-layer law (5.1) for
+// pipes are one law,
 //
 //   tau = k V + tau_0   while the driving stress exceeds tau_0, V = 0 below it,
 //
