@@ -1,4 +1,4 @@
-// The L-flow's probe (SPEC.md "summary.json", lflow; cases/lflow.hpp).
+// The L-flow's probe (SPEC.md "summary.json", lflow; cases/lflow/lflow.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
