@@ -1,10 +1,10 @@
-// The pipe's probe (SPEC.md, "summary.json", pipe; cases/pipe.hpp).
+// The pipe's probe (SPEC.md, "summary.json", pipe; cases/pipe/pipe.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "cases/pipe.hpp"
+#include "cases/pipe/pipe.hpp"
 #include "io/atomic_file.hpp"
 
 namespace freshflow {

@@ -1,12 +1,12 @@
-// The L-flow's probe (SPEC.md "summary.json", lflow; cases/lflow.hpp).
+// The L-flow's probe (SPEC.md "summary.json", lflow; cases/lflow/lflow.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "cases/dam_break_probe.hpp"
-#include "cases/lflow.hpp"
+#include "cases/dam_break/dam_break_probe.hpp"
+#include "cases/lflow/lflow.hpp"
 
 namespace freshflow {
 namespace {
