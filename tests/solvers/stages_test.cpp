@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cases/column.hpp"
+#include "cases/column/column.hpp"
 #include "cases/container.hpp"
 #include "solvers/mps/imps_stepper.hpp"
 #include "solvers/sph/tait_eos.hpp"
