@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs L-flow cases (cases/thesis/lflow_s*_h*.toml) in a matrix of variants and prints a
 Markdown table of final flow distance, stop time and the error (3.29) against the experiment,
-beside the thesis's own numerical result (Table 3.5), read from ../shared/reference/thesis.json.
+beside the thesis's own numerical result (Table 3.5), read from data/thesis.toml.
 
     tools/lflow_table.py --out runs/lflow [--dimension 2] [--methods imps,wcsph]
                          [--slips murata,none] [--rheologies bingham] [--series 1,2,3]
@@ -15,12 +15,13 @@ import json
 import pathlib
 import subprocess
 import sys
+import tomllib
 
 root = pathlib.Path(__file__).resolve().parent.parent
 ap = argparse.ArgumentParser()
 ap.add_argument("--out", required=True)
 ap.add_argument("--freshflow", default=str(root / "build/freshflow"))
-ap.add_argument("--thesis", default=str(root.parent / "shared/reference/thesis.json"))
+ap.add_argument("--thesis", default=str(root / "data/thesis.toml"))
 ap.add_argument("--dimension", default="3")
 ap.add_argument("--methods", default="imps")
 ap.add_argument("--slips", default="murata")
@@ -34,9 +35,7 @@ args = ap.parse_args()
 
 out = pathlib.Path(args.out)
 out.mkdir(parents=True, exist_ok=True)
-thesis = {}
-if pathlib.Path(args.thesis).exists():
-    thesis = json.loads(pathlib.Path(args.thesis).read_text())["mortar_lflow"]["series"]
+thesis = tomllib.loads(pathlib.Path(args.thesis).read_text())["lflow"]["series"]
 
 # The thesis's runs "without BSR" ("0" in Table 3.5) are compared with our frictionless walls
 # (`free`), not with no-slip walls (docs/lflow.md, "Slip").

@@ -1,23 +1,24 @@
 #!/usr/bin/env python3
 """Writes cases/thesis/lflow_s{1,2,3}_h{25,50,75}.toml from the thesis's tables as transcribed in
-../shared/reference/thesis.json (mortar_lflow: Table 3.3's Bingham, VGM and Murata constants,
-Section 3.5.2's box, Table 3.4's 10 mm and 1 ms), so that no number is typed twice.
+data/thesis.toml ([lflow]: Table 3.3's Bingham, VGM and Murata constants, Section 3.5.2's box,
+Table 3.4's 10 mm and 1 ms), so that no number is typed twice.
 
-    tools/make_lflow_cases.py [THESIS_JSON] [OUT_DIR]
+    tools/make_lflow_cases.py [THESIS_TOML] [OUT_DIR]
 """
-import json
 import pathlib
 import sys
+import tomllib
 
 root = pathlib.Path(__file__).resolve().parent.parent
-source = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else root.parent / "shared/reference/thesis.json"
+source = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else root / "data/thesis.toml"
 out_dir = pathlib.Path(sys.argv[2]) if len(sys.argv) > 2 else root / "cases/thesis"
-lflow = json.loads(source.read_text())["mortar_lflow"]
+lflow = tomllib.loads(source.read_text())["lflow"]
+VGM_KEYS = ("mu0", "gamma_dot_f", "kappa", "theta_f", "phi", "c_w1")
 
 TEMPLATE = """\
 # Mortar L-flow test, series {series} (w/c {w_c}, flow table {flow_table} mm), filled {height_cm} cm
 # (thesis Sections 3.5-3.6, Tables 3.3-3.5; docs/lflow.md). Written by tools/make_lflow_cases.py
-# from ../shared/reference/thesis.json.
+# from data/thesis.toml.
 #
 # As the thesis ran it: 3D, 10 mm, I-MPS at 1 ms, regularized Bingham, Murata's slip (3.20).
 #   WCSPH:            --set run.method=wcsph
@@ -25,7 +26,7 @@ TEMPLATE = """\
 #   without slip:     --set wall.slip=none
 #   2D mid-plane:     --set run.dimension=2
 # Experiment at 25 cm: final distance {exp_distance}, stop {exp_stop}.
-# The run ends when the flow stops (stop_time_s, SPEC.md) or at run.end_time.
+# The run ends when the flow stops (stop_time_s, docs/lflow.md) or at run.end_time.
 
 [run]
 method = "imps"
@@ -99,7 +100,7 @@ for number, s in lflow["series"].items():
             time_step_note=step_note(number, height_cm),
             density=s["density"], mu_b=s["bingham"]["plastic_viscosity"],
             tau_b=s["bingham"]["yield_stress"], alpha=s["murata_bsr"]["alpha_pa_s_per_m"],
-            A=s["murata_bsr"]["A_pa"], fill=fill, **s["vgm"])
+            A=s["murata_bsr"]["A_pa"], fill=fill, **{k: s["vgm"][k] for k in VGM_KEYS})
         path = out_dir / f"lflow_s{number}_h{height_cm}.toml"
         path.write_text(text)
         print(path.relative_to(root))
