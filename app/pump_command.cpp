@@ -1,4 +1,4 @@
-// `freshflow pump`: the analytical pumping models for a whole line (issue 5, SPEC.md section 7).
+// `freshflow pump`: the analytical pumping models for a whole line (docs/pumping_models.md).
 
 #include <fmt/core.h>
 #include <fmt/os.h>

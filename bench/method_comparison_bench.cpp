@@ -1,11 +1,11 @@
-// I-MPS against WCSPH on the same case (issue 7): wall time per simulated second of the viscous
+// I-MPS against WCSPH on the same case: wall time per simulated second of the viscous
 // dam break (cases/verification/dam_break_viscous.toml, 2D, 4 mm) by each method, in one run of
 // this program, and their ratio. The thesis measured WCSPH about 2x slower than I-MPS on the
 // L-flow (Fig. 3.12). Not a timed test: numbers for docs/performance.md.
 //
 //   build/bench/method_comparison_bench [--threads N] [--simulated SECONDS] [--case FILE]
 //                                       [--set KEY=VALUE ...]
-// e.g. the L-flow of issue 8: --case cases/thesis/lflow_s2_h25.toml --set run.dimension=2
+// e.g. the L-flow (docs/lflow.md): --case cases/thesis/lflow_s2_h25.toml --set run.dimension=2
 
 #include <fmt/core.h>
 

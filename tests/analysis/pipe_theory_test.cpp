@@ -44,7 +44,7 @@ double section_mean(const PipeTheory& t) {
 TEST(PipeTheory, PlaneChannelNo1) {
   const PipeTheory t(no1(2));
   const auto& e = t.exact();
-  // ../shared/reference/thesis.json: exact 2D solution 415.9 Pa, 0.1847 m/s, plug 22.8 mm.
+  // data/thesis.toml, pipe.theory_no1_q1500: exact 2D solution 415.9 Pa, 0.1847 m/s, 22.8 mm.
   EXPECT_NEAR(e.wall_shear_stress_pa, 415.9, 0.05);
   EXPECT_NEAR(e.slip_velocity_m_s, 0.18466, 5e-5);
   EXPECT_NEAR(e.plug_radius_m, 0.02284, 5e-5);
@@ -80,7 +80,7 @@ TEST(PipeTheory, NoSlipPutsAllFlowInTheBulk) {
 
 TEST(PipeTheory, ThesisPlaneRelationAsPrinted) {
   // (5.10) with r0 = 2 tau_b L / P gives 9.41 kPa (the thesis prints 9.40 kPa) and (5.11)
-  // V_L = 0.182 m/s (it prints 0.186: the two printed numbers disagree, thesis.json).
+  // V_L = 0.182 m/s (it prints 0.186: the two printed numbers disagree, data/thesis.toml).
   const auto s = PipeTheory::thesis_plane(no1(2), 0.05, 0.0);
   EXPECT_NEAR(s.piston_pressure_pa, 9409.8, 1.0);
   EXPECT_NEAR(s.slip_velocity_m_s, 0.1822, 2e-4);

@@ -94,7 +94,7 @@ TEST(LFlowRun, NoSlipStopsAndTheRunEndsThere) {
   const auto s = run_series1("noslip", "--set wall.slip=none").summary;
   ASSERT_FALSE(s["stop_time_s"].is_null()) << "the stiff mortar between no-slip walls must stop";
   const double stop = s["stop_time_s"].get<double>();
-  EXPECT_GE(stop, 0.5);  // SPEC.md: looked for after 0.5 s ...
+  EXPECT_GE(stop, 0.5);  // the stop rule (docs/lflow.md): looked for after 0.5 s ...
   // ... and held 0.5 s, after which the run ends (within a step).
   EXPECT_NEAR(s["simulated_time_s"].get<double>(), stop + 0.5, 1.5e-3);
   EXPECT_LT(s["final_flow_distance_m"].get<double>(), 0.1);

@@ -38,7 +38,7 @@ class CoarsePipe : public ::testing::Test {
 };
 
 TEST_F(CoarsePipe, WallBalanceAgainstExactTheory) {
-  // Theory for No.1 at 1500 cm3/s (thesis.json): tau_w 415.9 Pa, V_s 0.1847 m/s.
+  // Theory for No.1 at 1500 cm3/s (data/thesis.toml): tau_w 415.9 Pa, V_s 0.1847 m/s.
   EXPECT_NEAR(summary_["theory"]["wall_shear_stress_pa"].get<double>(), 415.9, 0.1);
   EXPECT_NEAR(rel("wall_shear_stress_pa"), 0.0, 0.05);
   EXPECT_NEAR(rel("slip_velocity_m_s"), 0.0, 0.03);

@@ -1,4 +1,4 @@
-// The verification cases under WCSPH (issue 7, docs/wcsph.md): the hydrostatic column's bottom
+// The verification cases under WCSPH (docs/wcsph.md): the hydrostatic column's bottom
 // pressure, the water dam break against Martin & Moyce (1952), the applicability warning of
 // thesis (3.34), and the adaptive step landing on the output times.
 

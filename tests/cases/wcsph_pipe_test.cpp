@@ -1,4 +1,4 @@
-// The vertical pipe under WCSPH (issue 7; docs/wcsph.md, "Wall slip"): concrete No.1 at
+// The vertical pipe under WCSPH (docs/wcsph.md, "Wall slip"): concrete No.1 at
 // 1500 cm3/s, 10 mm, 1.5 s, sliding on the tribological slip law (5.1), against the exact
 // plane-channel theory with slip (tau_w 415.9 Pa, V_s 0.1847 m/s). The viscosity cap of
 // 1000 Pa s keeps the viscous step at 4e-5 s; by the exact capped profile it moves tau_w by

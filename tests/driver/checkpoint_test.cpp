@@ -1,4 +1,4 @@
-// Issue 6, "A run that loses nothing": a run killed with SIGKILL midway and resumed ends bit for
+// A run that loses nothing: a run killed with SIGKILL midway and resumed ends bit for
 // bit where an uninterrupted run ends; SIGINT/SIGTERM write a checkpoint and exit 130/143;
 // --resume on a finished run says so and exits 0; a torn newest checkpoint is passed over; a
 // run without a checkpoint starts again. The case is a small 2D column, 250 steps (about 0.5 s) on

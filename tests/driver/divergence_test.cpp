@@ -1,4 +1,4 @@
-// Issue 6: a run driven unstable by an absurd time step stops with exit code 3 and a message that
+// A run driven unstable by an absurd time step stops with exit code 3 and a message that
 // says what happened, in which step and at which time, and where (particle index and position);
 // the outputs of the last good step stay (summary.json with the error, timeseries.csv rows, the
 // last snapshot, the newest checkpoints), and --resume from them fails again the same way.

@@ -1,4 +1,4 @@
-// Issue 6, resume beyond the 2D column: the water dam break (a free surface that moves, and a
+// Resume beyond the 2D column: the water dam break (a free surface that moves, and a
 // probe with state: the front position and its stray particles, over time in timeseries.csv)
 // killed with SIGKILL after its first checkpoint and resumed ends bit for bit where an
 // uninterrupted run ends. cases/verification/dam_break_water.toml at 1 cm spacing (1 ms steps,

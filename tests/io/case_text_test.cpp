@@ -35,7 +35,7 @@ TEST(CaseText, NonAsciiOutsideCommentsIsRefusedWithLineAndColumn) {
             std::string::npos);
   EXPECT_NE(refusal("[run]\nspacing = 0.01 é\n").find("line 2, column 16"), std::string::npos);
   EXPECT_NE(refusal("kind = \"colümn\"\n"), "");
-  EXPECT_NE(refusal("s = \"\"\"\\\n\xc2\xa7\"\"\"\n"), "");  // toml++ issue 190
+  EXPECT_NE(refusal("s = \"\"\"\\\n\xc2\xa7\"\"\"\n"), "");  // toml++ bug report #190
   EXPECT_NE(refusal("a = \"# not a comment é\"\n"), "");
 }
 

@@ -1,4 +1,4 @@
-// The pipe acceptance runs at the thesis's 2 mm (issue 4), behind the `slow` label: each takes
+// The pipe acceptance runs at the thesis's 2 mm, behind the `slow` label: each takes
 // tens of minutes on 2 cores (wall times in docs/performance.md). Tolerances are the issue's.
 
 #include <gtest/gtest.h>

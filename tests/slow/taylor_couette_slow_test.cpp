@@ -1,4 +1,4 @@
-// Issue 3's Taylor-Couette acceptance at the thesis's 5 mm (slow label: about 3771 particles,
+// The Taylor-Couette acceptance at the thesis's 5 mm (slow label: about 3771 particles,
 // 1000 steps). Measured (docs/taylor_couette.md): profile 0.74 %, torque 0.991 of 4 pi mu B; the
 // tolerances (2 %) keep a factor two over those and stay inside the issue's 5 %.
 
@@ -50,7 +50,7 @@ TEST(TaylorCouetteSlow, ThreeDimensionalCellAtTenMillimetres) {
 // profile (measured 4.45 %). The yield radius (the first 5 mm bin under 1 % of the wall speed)
 // within one bin of where the regularized exact solution falls under it (0.1064 m, the bin centred
 // at 0.1075 m). The Laplacian form (3.8) alone is 16 % off (18 % in the continuum limit,
-// tools/couette_viscous_forms.py). Before session 6 this test asked 3 % of the ideal profile.
+// tools/couette_viscous_forms.py).
 TEST(TaylorCouetteSlow, BinghamAtFiveMillimetres) {
   testing::ScratchDir scratch("tc_bingham_5mm");
   const auto s = run_case("cases/verification/taylor_couette_bingham.toml", "", scratch);
