@@ -1,4 +1,4 @@
-// libFuzzer target for the case-file reader (issue 6): arbitrary bytes go through the path that
+// libFuzzer target for the case-file reader: arbitrary bytes go through the path that
 // `freshflow run CASE.toml --set KEY=VALUE...` takes before it builds anything,
 // CaseReader::from_text -> set_override -> read_case, without writing a file or running a step.
 //
