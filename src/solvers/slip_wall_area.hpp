@@ -1,5 +1,5 @@
 #pragma once
-// Where a slipping wall's traction acts, shared by both methods (SPEC.md section 5): I-MPS
+// Where a slipping wall's traction acts, shared by both methods: I-MPS
 // (solvers/mps/wall_friction.hpp) and WCSPH (solvers/sph/slip_wall.hpp).
 //
 // A slipping wall leaves the method's viscous operator, and its shear stress tau(V) (the

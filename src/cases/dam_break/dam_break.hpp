@@ -14,8 +14,8 @@ struct DamBreakParams {
   double depth = 0.1;          ///< m, inner depth of tank and column (z in 3D; ignored in 2D)
 };
 
-/// The column fills [0, column_width] x [0, column_height] (x [0, depth]) on the lattice of
-/// SPEC.md section 1; the open tank's inside is [0, tank_length] x [0, tank_height]
+/// The column fills [0, column_width] x [0, column_height] (x [0, depth]) on the particle
+/// lattice (docs/architecture.md); the open tank's inside is [0, tank_length] x [0, tank_height]
 /// (x [0, depth]), with `layers` wall layers. The domain is the bounding box of all particles
 /// widened by two spacings, with one column height of headroom above the walls for splashes.
 template <int D>

@@ -1,5 +1,5 @@
 #pragma once
-// The surge front of a collapsing column (geometry `dam_break`; SPEC.md "summary.json"):
+// The surge front of a collapsing column (geometry `dam_break`; docs/dam_break.md):
 // `front_position_m`, the foremost fluid particle centre of the main body plus l0/2.
 
 #include <memory>
@@ -24,7 +24,7 @@ struct BodyFront {
 /// The main body is the largest connected cluster of fluid particles, linked when closer than
 /// kBodyLinkSpacings * spacing (union-find over a cell-list neighbour search). Returns the largest
 /// x of its particle centres plus spacing / 2, i.e. the physical front of the particle volumes
-/// (SPEC.md section 1: centres lie l0/2 inside the fluid), and the number of fluid particles in
+/// (centres lie l0/2 inside the fluid: docs/architecture.md, "The particle lattice"), and the number of fluid particles in
 /// other clusters. With no fluid particle, front_m is 0.
 template <int D>
 BodyFront main_body_front(const Particles<D>& particles, double spacing);

@@ -4,7 +4,7 @@
 // the gate at its foot is gone (lifted at once, as "quickly lifting upward the sliding gate")
 // and the mortar flows into the horizontal room (600 mm long, 100 mm wide) under its own weight.
 //
-// What the thesis leaves open, chosen from the hint of ../shared/reference/thesis.json (its
+// What the thesis leaves open, chosen from the thesis's own hint (its
 // WCSPH boundary counts of Table 3.4 fit this layout, docs/lflow.md): the 120 mm side lies along
 // the flow, the horizontal room is closed by a ceiling `horizontal_room_height` = 80 mm above
 // its floor and by an end wall 600 mm from the gate, and the vertical room's walls are modelled
@@ -12,7 +12,7 @@
 //
 // Axes: x along the flow (the vertical room spans 0 <= x <= 120 mm, the gate face is at
 // x = 120 mm), the last axis vertical, in 3D y across (0 <= y <= 100 mm). 2D is the vertical
-// mid-plane. All walls are fixed and slip by the case's `wall.slip` law (SPEC.md section 5).
+// mid-plane. All walls are fixed and slip by the case's `wall.slip` law.
 
 #include <memory>
 
@@ -29,7 +29,7 @@ struct LFlowParams {
   double horizontal_room_length = 0.6;   ///< m from the gate face to the end wall
   double horizontal_room_height = 0.08;  ///< m, floor to ceiling
   double wall_height_above_fill = 0.1;   ///< m of vertical-room wall modelled above the fill
-  double stop_reference_time = 1e-3;     ///< dt_ref of the stop threshold, s (SPEC.md)
+  double stop_reference_time = 1e-3;     ///< dt_ref of the stop threshold, s (docs/lflow.md)
 
   /// x of the gate face, where the flow distance is measured from.
   double gate_x() const { return vertical_room_length; }
@@ -37,13 +37,13 @@ struct LFlowParams {
   double wall_top() const;
 };
 
-/// Fluid fills [0, vertical_room_length] x [0, fill_height] (x [0, width]) on the lattice of
-/// SPEC.md section 1; the walls, `layers` deep, follow the L-shaped inside. The domain is the
+/// Fluid fills [0, vertical_room_length] x [0, fill_height] (x [0, width]) on the particle
+/// lattice (docs/architecture.md); the walls, `layers` deep, follow the L-shaped inside. The domain is the
 /// particles' box widened by two spacings, with the fill height as headroom above.
 template <int D>
 CaseParticles<D> build_lflow(const LFlowParams& p, double spacing, int layers);
 
-/// The L-flow's measurements (SPEC.md "summary.json", lflow): the flow distance from the gate
+/// The L-flow's measurements (docs/lflow.md, "What is measured"): the flow distance from the gate
 /// face to the main body's front over time, `final_flow_distance_m`, `stop_time_s` (the first
 /// time after 0.5 s from which the largest fluid speed stays below
 /// stop_reference_time * yield_stress / (density * spacing) for 0.5 s; the run ends there), and

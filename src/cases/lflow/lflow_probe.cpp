@@ -1,4 +1,4 @@
-// The L-flow's probe (SPEC.md "summary.json", lflow; cases/lflow/lflow.hpp).
+// The L-flow's probe (cases/lflow/lflow.hpp; docs/lflow.md).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,7 +12,7 @@ namespace freshflow {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-/// SPEC.md: the stop is looked for after 0.5 s and must last 0.5 s.
+/// The stop is looked for after 0.5 s and must last 0.5 s (docs/lflow.md, "What is measured").
 constexpr double kStopSearchStart = 0.5;
 constexpr double kStopHold = 0.5;
 /// Fig. 3.23's window: the bottom pressure's scatter over the first second.

@@ -1,9 +1,9 @@
 #pragma once
-// Geometry `pipe` (thesis Chapter 5; SPEC.md section 7): concrete of length `fill_length` in a
+// Geometry `pipe` (thesis Chapter 5; docs/pipe.md): concrete of length `fill_length` in a
 // vertical pipe, pushed up from below by a piston at U = Q / (pi R^2) (the thesis's definition,
 // also in 2D), its top a free surface. 2D is the thesis's plane model: a channel of width
-// `diameter`; 3D a circular pipe. Both are built on the square (cubic) lattice of SPEC.md
-// section 1: fluid centres at (k + 1/2) l0 from the piston face, the cross-section's lattice
+// `diameter`; 3D a circular pipe. Both are built on the square (cubic) particle lattice
+// (docs/architecture.md): fluid centres at (k + 1/2) l0 from the piston face, the cross-section's lattice
 // points inside the bulk radius R - delta are fluid, those within `layers` spacings outside it
 // are the pipe wall (layer = whole spacings outside). The piston (wall motion 0) fills the
 // section below the face with `layers` layers and moves with U; the pipe wall is fixed and
@@ -61,7 +61,7 @@ template <int D>
 CaseParticles<D> build_pipe(const PipeParams& p, double end_time, double spacing, int layers);
 
 /// Piston pressure, friction pressure, wall shear stress from the axial pressure gradient,
-/// slip velocity, plug radius and `steady` (SPEC.md, "summary.json", pipe), with the exact
+/// slip velocity, plug radius and `steady` (docs/pipe.md), with the exact
 /// theory of the simulated geometry and the thesis's relation beside them; profiles at the
 /// probe heights and along the axis.
 template <int D>

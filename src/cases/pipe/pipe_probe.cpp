@@ -1,4 +1,4 @@
-// The pipe's probe (SPEC.md, "summary.json", pipe; cases/pipe/pipe.hpp).
+// The pipe's probe (cases/pipe/pipe.hpp; docs/pipe.md).
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -5,7 +5,7 @@
 //   mu    = tau_f / gamma_dot_f                        gamma_dot <  gamma_dot_f  (before yield)
 //   mu    = mu0 / cos(theta) + tau_f / gamma_dot       gamma_dot >= gamma_dot_f  (shear failure)
 //
-// sigma_n is the normal stress, taken as the particle's pressure (SPEC.md section 4; negative
+// sigma_n is the normal stress, taken as the particle's pressure (negative
 // pressures count as 0: a granular skeleton carries no tension), and t - t_f the particle's
 // shearing time: how long it has been in shear failure (Particles::shearing_time, advanced by
 // advance_shearing_time(): it starts when gamma_dot first reaches gamma_dot_f and resets to 0

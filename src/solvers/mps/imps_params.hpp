@@ -23,7 +23,7 @@ struct ImpsParams {
   /// step's pressure acceleration, so that it resists the net force; the predictor's pressure
   /// part is taken out again before the pressure equation, which solves for the whole pressure
   /// as before. Without it the viscosity solve sees u^n alone and gravity follows it (the
-  /// splitting of SPEC.md's step with stages 3 and 4 swapped).
+  /// usual splitting, body forces then viscosity, with the two swapped).
   bool pressure_predictor = true;
   /// gamma: the share of the number-density error removed per step.
   double density_relaxation = 1.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The fully implicit MPS time step (thesis 3.2; SPEC.md "One I-MPS step"), as named stages:
+// The fully implicit MPS time step (thesis 3.2; docs/stages.md), as named stages:
 //   1. neighbours at r^n, number density n^n; moving walls take their velocity;
 //   2. shear rate (3.16) and effective viscosity from the rheology law;
 //   3. implicit viscosity on u^n (3.8), Picard-iterated with stage 2 when asked; wall
@@ -13,7 +13,7 @@
 // The stages' names (docs/stages.md): number_density, wall_velocities, viscosity, body_forces,
 // predict_positions, pressure, correct, check (with `mps.pressure_predictor`: body_forces,
 // last_pressure, viscosity, remove_last_pressure in the middle).
-// Viscosity comes before gravity, not after as SPEC.md lists them: a fluid at rest then enters
+// Viscosity comes before gravity, not after as the usual projection step has them: a fluid at rest then enters
 // the viscosity solve at rest. In the other order the no-slip walls diffuse the gravity kick
 // dt g into a boundary layer each step, a rotational velocity that the pressure projection
 // cannot remove, and a column at rest creeps in convection cells (docs/imps.md).

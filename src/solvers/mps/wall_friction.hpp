@@ -1,5 +1,5 @@
 #pragma once
-// The slip wall's traction inside the implicit viscosity (SPEC.md section 5).
+// The slip wall's traction inside the implicit viscosity.
 //
 // A slipping wall leaves the viscous Laplacian (its particles do not couple to the fluid's
 // velocity), and its shear stress tau = k_eff V (models/walls/wall_slip.hpp) acts on the fluid

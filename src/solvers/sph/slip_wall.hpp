@@ -1,5 +1,5 @@
 #pragma once
-// The slipping wall under WCSPH (SPEC.md section 5; docs/wcsph.md, "Wall slip").
+// The slipping wall under WCSPH (docs/wcsph.md, "Wall slip").
 //
 // A fixed wall with a slip law (models/walls/wall_slip.hpp: Murata (3.20), tribological (5.1))
 // leaves the viscous term (3.6): its particles keep only Monaghan's repulsion, which holds the

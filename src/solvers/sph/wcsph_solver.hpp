@@ -1,5 +1,5 @@
 #pragma once
-// The weakly compressible SPH time step (thesis 3.2; SPEC.md section 3), as named stages:
+// The weakly compressible SPH time step (thesis 3.2; docs/stages.md), as named stages:
 //   1. moving walls take their velocity; neighbours of x^n within 2h;
 //   2. every `sph.shepard_interval` steps the Shepard filter resets rho (thesis 3.3);
 //   3. pressure from the Tait EOS (3.9);
