@@ -1,7 +1,8 @@
 #pragma once
-// Particles of a rectangular container and its fluid, on the particle lattice (docs/architecture.md):
-// the container's inner faces are the physical wall surfaces, fluid centres lie at (k + 1/2) l0
-// from them and wall layers at -(k + 1/2) l0, so N fluid particles fill N l0^d exactly.
+// Particles of a rectangular container and its fluid, on the particle lattice
+// (docs/architecture.md): the container's inner faces are the physical wall surfaces, fluid centres
+// lie at (k + 1/2) l0 from them and wall layers at -(k + 1/2) l0, so N fluid particles fill N l0^d
+// exactly.
 
 #include <cmath>
 #include <vector>

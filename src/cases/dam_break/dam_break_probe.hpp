@@ -24,8 +24,8 @@ struct BodyFront {
 /// The main body is the largest connected cluster of fluid particles, linked when closer than
 /// kBodyLinkSpacings * spacing (union-find over a cell-list neighbour search). Returns the largest
 /// x of its particle centres plus spacing / 2, i.e. the physical front of the particle volumes
-/// (centres lie l0/2 inside the fluid: docs/architecture.md, "The particle lattice"), and the number of fluid particles in
-/// other clusters. With no fluid particle, front_m is 0.
+/// (centres lie l0/2 inside the fluid: docs/architecture.md, "The particle lattice"), and the
+/// number of fluid particles in other clusters. With no fluid particle, front_m is 0.
 template <int D>
 BodyFront main_body_front(const Particles<D>& particles, double spacing);
 

@@ -38,8 +38,8 @@ struct LFlowParams {
 };
 
 /// Fluid fills [0, vertical_room_length] x [0, fill_height] (x [0, width]) on the particle
-/// lattice (docs/architecture.md); the walls, `layers` deep, follow the L-shaped inside. The domain is the
-/// particles' box widened by two spacings, with the fill height as headroom above.
+/// lattice (docs/architecture.md); the walls, `layers` deep, follow the L-shaped inside. The domain
+/// is the particles' box widened by two spacings, with the fill height as headroom above.
 template <int D>
 CaseParticles<D> build_lflow(const LFlowParams& p, double spacing, int layers);
 

@@ -3,9 +3,9 @@
 // vertical pipe, pushed up from below by a piston at U = Q / (pi R^2) (the thesis's definition,
 // also in 2D), its top a free surface. 2D is the thesis's plane model: a channel of width
 // `diameter`; 3D a circular pipe. Both are built on the square (cubic) particle lattice
-// (docs/architecture.md): fluid centres at (k + 1/2) l0 from the piston face, the cross-section's lattice
-// points inside the bulk radius R - delta are fluid, those within `layers` spacings outside it
-// are the pipe wall (layer = whole spacings outside). The piston (wall motion 0) fills the
+// (docs/architecture.md): fluid centres at (k + 1/2) l0 from the piston face, the cross-section's
+// lattice points inside the bulk radius R - delta are fluid, those within `layers` spacings outside
+// it are the pipe wall (layer = whole spacings outside). The piston (wall motion 0) fills the
 // section below the face with `layers` layers and moves with U; the pipe wall is fixed and
 // slips by the case's `wall.slip` law. The pipe reaches from the piston's lowest layer to
 // `length` above the face (default: the fill plus the piston's travel plus 5 spacings).

@@ -13,9 +13,9 @@
 // The stages' names (docs/stages.md): number_density, wall_velocities, viscosity, body_forces,
 // predict_positions, pressure, correct, check (with `mps.pressure_predictor`: body_forces,
 // last_pressure, viscosity, remove_last_pressure in the middle).
-// Viscosity comes before gravity, not after as the usual projection step has them: a fluid at rest then enters
-// the viscosity solve at rest. In the other order the no-slip walls diffuse the gravity kick
-// dt g into a boundary layer each step, a rotational velocity that the pressure projection
+// Viscosity comes before gravity, not after as the usual projection step has them: a fluid at rest
+// then enters the viscosity solve at rest. In the other order the no-slip walls diffuse the gravity
+// kick dt g into a boundary layer each step, a rotational velocity that the pressure projection
 // cannot remove, and a column at rest creeps in convection cells (docs/imps.md).
 
 #include <memory>
