@@ -18,15 +18,13 @@
 namespace freshflow {
 template <int D>
 ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
-    : config_(std::move(config)),
-      particles_(std::move(geometry.particles)),
-      motions_(std::move(geometry.motions)),
+    : SolverCore<D>(geometry, config.run.gravity),
+      config_(std::move(config)),
       ops_(config_.run.spacing, config_.mps.number_density_radius * config_.run.spacing,
            config_.mps.laplacian_radius * config_.run.spacing,
            config_.mps.pressure_laplacian_radius * config_.run.spacing),
       search_(geometry.domain, ops_.max_radius()),
-      friction_(config_.wall_slip, geometry.wall_area_per_particle),
-      gravity_(-config_.run.gravity * up<D>()) {
+      friction_(config_.wall_slip, geometry.wall_area_per_particle) {
   if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected)
     viscous_operator_ = std::make_unique<ProjectedViscosity<D>>();
   else

@@ -34,6 +34,7 @@
 #include "solvers/mps/viscous_operator.hpp"
 #include "solvers/mps/wall_friction.hpp"
 #include "solvers/mps/wall_ghosts.hpp"
+#include "solvers/solver_core.hpp"
 #include "solvers/solver_state.hpp"
 #include "solvers/stages.hpp"
 #include "solvers/step_failure.hpp"
@@ -59,7 +60,7 @@ template <int D>
 using ImpsState = SolverState<D>;
 
 template <int D>
-class ImpsSolver {
+class ImpsSolver : private SolverCore<D> {
  public:
   ImpsSolver(ImpsConfig config, CaseParticles<D> geometry);
   ImpsSolver(const ImpsSolver&) = delete;  // the stages and working fields point into it
@@ -123,16 +124,18 @@ class ImpsSolver {
   [[noreturn]] void fail_unconverged(const char* solve, const linalg::SolveReport& report,
                                      const linalg::SparseSolverParams& params) const;
 
+  using Core = SolverCore<D>;
+  using Core::gravity_;
+  using Core::motions_;
+  using Core::particles_;
+
   ImpsConfig config_;
-  Particles<D> particles_;
-  std::vector<WallMotion<D>> motions_;
   std::optional<std::size_t> pressure_reference_;
   MpsOperators<D> ops_;
   NeighborSearch<D> search_;
   std::unique_ptr<ViscousOperator<D>> viscous_operator_;  // by mps.viscous_stress
   WallFriction<D> friction_;
   PressurePoisson<D> poisson_;
-  Vec<D> gravity_;
   std::vector<double> density_;
   std::vector<double> pressure_offset_;  // hydrostatic offset of each dummy wall
   std::vector<std::uint8_t> needs_neighbors_;
@@ -141,16 +144,16 @@ class ImpsSolver {
   std::vector<Vec<D>> shear_velocity_;      // u^n with the walls at their ghost velocities
   std::vector<double> predicted_density_;   // n*
   std::vector<Vec<D>> applied_pressure_acceleration_;  // a_P(P^n) of the pressure predictor
-  std::vector<WallReaction<D>> reactions_;
-  double time_ = 0.0;
-  long step_ = 0;
   WallGhosts<D> ghosts_;  // the no-slip walls' velocities as a map of the fluid's
-  StepStats stats_;
   StageList<D> stages_;
   const std::vector<Vec<D>>* working_position_ = nullptr;  // r^n, then r* (hooks' view)
   const std::vector<Vec<D>>* working_velocity_ = nullptr;  // u^n, then u**
   std::size_t inside_walls_max_ = 0;  // the most fluid particles inside walls at once
   double inside_walls_since_ = -1.0;  // when the first one was found (s); < 0: never
+  std::vector<WallReaction<D>> reactions_;
+  double time_ = 0.0;
+  long step_ = 0;
+  StepStats stats_;
 };
 
 }  // namespace freshflow

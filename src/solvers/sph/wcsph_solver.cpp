@@ -16,17 +16,15 @@
 namespace freshflow {
 template <int D>
 WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
-    : config_(std::move(config)),
-      particles_(std::move(geometry.particles)),
-      motions_(std::move(geometry.motions)),
+    : SolverCore<D>(geometry, config.run.gravity),
+      config_(std::move(config)),
       kernel_(config_.sph.smoothing_length * config_.run.spacing),
       wall_{config_.sph.wall_strength > 0.0 ? config_.sph.wall_strength
                                             : config_.sound_speed * config_.sound_speed / 40.0,
             config_.sph.wall_cutoff * config_.run.spacing, config_.sph.wall_p1,
             config_.sph.wall_p2},
       slip_(config_.wall_slip, geometry.wall_area_per_particle),
-      search_(geometry.domain, kernel_.support()),
-      gravity_(-config_.run.gravity * up<D>()) {
+      search_(geometry.domain, kernel_.support()) {
   particles_.reorder(cell_order(search_, particles_.position));
   for (const auto& m : config_.materials)
     eos_.push_back({m.density, config_.sound_speed, config_.sph.gamma});

@@ -30,6 +30,7 @@
 #include "models/material.hpp"
 #include "models/walls/wall_slip.hpp"
 #include "solvers/case_particles.hpp"
+#include "solvers/solver_core.hpp"
 #include "solvers/sph/cubic_spline.hpp"
 #include "solvers/sph/implicit_viscous_step.hpp"
 #include "solvers/sph/repulsive_wall.hpp"
@@ -52,7 +53,7 @@ struct WcsphConfig {
 };
 
 template <int D>
-class WcsphSolver final : public Stepper<D> {
+class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
  public:
   WcsphSolver(WcsphConfig config, CaseParticles<D> geometry);
   WcsphSolver(const WcsphSolver&) = delete;  // the stages point into it
@@ -101,15 +102,17 @@ class WcsphSolver final : public Stepper<D> {
     fail_step(what, window(), particles_, particle);
   }
 
+  using Core = SolverCore<D>;
+  using Core::gravity_;
+  using Core::motions_;
+  using Core::particles_;
+
   WcsphConfig config_;
-  Particles<D> particles_;
-  std::vector<WallMotion<D>> motions_;
   CubicSpline<D> kernel_;
   RepulsiveWall wall_;
   SphSlipWall<D> slip_;
   SphImplicitViscosity<D> implicit_viscosity_;
   NeighborSearch<D> search_;
-  Vec<D> gravity_;
   std::vector<TaitEos> eos_;     // per material
   std::vector<double> rho0_;     // rest density of each particle
   std::vector<double> mass_;     // rho0 l0^d
@@ -119,15 +122,15 @@ class WcsphSolver final : public Stepper<D> {
   std::vector<Vec<D>> acceleration_;
   std::vector<double> courant_term_;  // max_j |h u_ij.r_ij / r_ij^2| of (3.28)
   std::vector<std::uint8_t> needs_neighbors_;
-  std::vector<WallReaction<D>> reactions_;
-  double time_ = 0.0;
-  long step_ = 0;
   double dt_ = 0.0;
-  StepStats stats_;
   StageList<D> stages_;
   double until_ = 0.0;  // the driver's next event, for stage "time_step"
   ClippedStep clipped_{};
   double step_end_ = std::numeric_limits<double>::quiet_NaN();  // t^n + dt once chosen
+  std::vector<WallReaction<D>> reactions_;
+  double time_ = 0.0;
+  long step_ = 0;
+  StepStats stats_;
 };
 
 }  // namespace freshflow
