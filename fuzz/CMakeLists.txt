@@ -18,15 +18,24 @@ set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 set(FUZZ_COMPILE_FLAGS -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/ubsan_ignorelist.txt)
 
 # The case reader: `freshflow run`'s parse and validation, nothing that builds or runs a case.
-add_executable(case_reader_fuzz case_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/io/case_reader.cpp
-                                ${PROJECT_SOURCE_DIR}/src/io/case_config.cpp
-                                ${PROJECT_SOURCE_DIR}/src/io/case_text.cpp)
+# It reads through the geometry and law registries, so it takes every layer up to config/
+# (each kind's folder also holds its builder and probes) but no solver, linear algebra or driver.
+set(FUZZ_SOURCE_LAYERS core io models mixture pumping analysis cases config)
+set(FUZZ_SOURCES)
+foreach(layer ${FUZZ_SOURCE_LAYERS})
+  file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  list(APPEND FUZZ_SOURCES ${layer_sources})
+endforeach()
+# The WCSPH applicability probe is attached by the driver only; it needs solvers/sph.
+list(FILTER FUZZ_SOURCES EXCLUDE REGEX "analysis/applicability_probe.cpp$")
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_executable(case_reader_fuzz case_reader_fuzz.cpp ${FUZZ_SOURCES})
 target_include_directories(case_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src ${TOMLPP_INCLUDE_DIR})
 target_compile_definitions(case_reader_fuzz PRIVATE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
 target_compile_options(case_reader_fuzz PRIVATE -Wall -Wextra ${FUZZ_FLAGS} ${FUZZ_COMPILE_FLAGS}
                        -include ${CMAKE_CURRENT_SOURCE_DIR}/toml_assert.hpp)
 target_link_options(case_reader_fuzz PRIVATE ${FUZZ_FLAGS})
-target_link_libraries(case_reader_fuzz PRIVATE Eigen3::Eigen fmt::fmt)
+target_link_libraries(case_reader_fuzz PRIVATE Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 
 # `ctest --test-dir build-fuzz -L fuzz`: the fuzzer for FRESHFLOW_FUZZ_SECONDS (default 60) from
 # the seed corpus; any finding fails it. Only this tree has it: the default run never sees it.

@@ -7,7 +7,7 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libtomlplus
   libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev gnuplot-nox
   python3 clang-format)
 # libclang-rt-dev is the runtime of Debian's default clang (libclang-rt-14-dev on bookworm).
-[ "${1:-}" = fuzz ] && packages+=(clang libclang-rt-dev)
+[ "${1:-}" = fuzz ] && packages+=(clang libclang-rt-dev libomp-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
