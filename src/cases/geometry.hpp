@@ -6,6 +6,7 @@
 // The kinds are listed in registry.cpp, one line each (docs/extending.md).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,8 @@ namespace freshflow {
 /// The rest of the case, as a geometry's reader and builder may need it.
 struct CaseContext {
   RunParams run;
-  Material material;
+  Material material;                 ///< phase 0: the fluid or mortar
+  std::optional<Material> aggregate;  ///< phase 1: the coarse aggregate, when the case has one
   WallSlip wall;
   double number_density_radius = 2.1;  ///< spacings: the gradient stencil of stress probes
   int wall_layers = 3;                 ///< wall layers the method needs (set by the driver)
@@ -45,6 +47,8 @@ class Geometry {
   /// The gravity the case runs with, given the case's `gravity`: a horizontal cell runs
   /// without any.
   virtual double gravity(double case_gravity) const { return case_gravity; }
+  /// Whether the kind places coarse-aggregate clusters (phase 1, rigid bodies) in its fluid.
+  virtual bool places_aggregate() const { return false; }
 
   virtual BuiltGeometry<2> build_2d(const CaseContext& context) const = 0;
   virtual BuiltGeometry<3> build_3d(const CaseContext& context) const = 0;

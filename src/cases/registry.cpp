@@ -12,7 +12,8 @@ namespace freshflow {
   KIND(dam_break)                      \
   KIND(taylor_couette)                 \
   KIND(pipe)                           \
-  KIND(lflow)
+  KIND(lflow)                          \
+  KIND(settling)
 
 #define FRESHFLOW_DECLARE_KIND(kind) GeometryKind kind##_geometry();
 FRESHFLOW_GEOMETRY_KINDS(FRESHFLOW_DECLARE_KIND)

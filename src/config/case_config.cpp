@@ -118,7 +118,8 @@ Material read_material(CaseReader& r) {
 }  // namespace
 
 CaseContext context(const CaseConfig& c) {
-  CaseContext context{c.run, c.material, c.wall, c.mps.number_density_radius};
+  CaseContext context{c.run, c.material, std::nullopt, c.wall, c.mps.number_density_radius};
+  if (c.aggregate) context.aggregate = c.aggregate->material;
   if (c.run.method == "wcsph")
     context.wall_layers = 1;
   else
@@ -131,6 +132,7 @@ CaseConfig read_case(CaseReader& reader) {
   CaseConfig c;
   c.run = read_run(reader);
   c.material = read_material(reader);
+  c.aggregate = read_aggregate_phase(reader, c.material);
   c.wall = read_wall_slip(reader);
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);
@@ -160,6 +162,10 @@ CaseConfig read_case(CaseReader& reader) {
   c.pressure_solver = read_solver(reader, "solver.pressure", "bicgstab");
   c.geometry = read_geometry(reader, context(c), c.geometry_kind);
   c.warnings = reader.finish();
+  if (c.aggregate && !c.geometry->places_aggregate())
+    c.warnings.push_back(fmt::format(
+        "aggregate: the geometry \"{}\" places no coarse aggregate; its constants are unused",
+        c.geometry_kind));
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cases/geometry.hpp"
+#include "config/aggregate_phase.hpp"
 #include "core/run_params.hpp"
 #include "io/case_reader.hpp"
 #include "linalg/sparse_solver.hpp"
@@ -22,7 +23,8 @@ using io::Limits;
 
 struct CaseConfig {
   RunParams run;
-  Material material;
+  Material material;  ///< `material.*`: the fluid, or the mortar of a concrete of two phases
+  std::optional<AggregatePhase> aggregate;  ///< `aggregate.*`: the coarse aggregate (DPMP)
   WallSlip wall;  ///< `wall.*`: the slip law of the fixed walls
   ImpsParams mps;
   SphParams sph;
@@ -33,6 +35,13 @@ struct CaseConfig {
   /// Keys of a law or geometry other than the chosen one, ignored: logged and listed in
   /// summary.json `warnings`.
   std::vector<std::string> warnings;
+
+  /// The phases by index (Particles::material): the material, then the aggregate if any.
+  std::vector<Material> materials() const {
+    std::vector<Material> out{material};
+    if (aggregate) out.push_back(aggregate->material);
+    return out;
+  }
 };
 
 /// Reads and validates the whole case; throws InputError naming the first bad key.

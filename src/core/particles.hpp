@@ -17,8 +17,11 @@ namespace freshflow {
 
 /// What a particle is. Wall particles of the first layer take part in the pressure equation;
 /// dummy wall particles (deeper layers) only fill the number density and copy the pressure of
-/// their nearest first-layer particle. Rigid members belong to a coarse-aggregate cluster.
-enum class ParticleType : std::uint8_t { Fluid = 0, Wall = 1, DummyWall = 2, RigidMember = 3 };
+/// their nearest first-layer particle. The elementary particles of a coarse-aggregate cluster
+/// are fluid particles of the aggregate's phase with a body id: the fluid step moves them like
+/// any other, and the rigid update (solvers/rigid_clusters.hpp) then restores the body's shape
+/// (thesis 4.3.4).
+enum class ParticleType : std::uint8_t { Fluid = 0, Wall = 1, DummyWall = 2 };
 
 inline bool is_wall(ParticleType t) {
   return t == ParticleType::Wall || t == ParticleType::DummyWall;
@@ -52,6 +55,9 @@ struct Particles {
   std::vector<std::uint8_t> free_surface;
   std::vector<std::uint8_t> material;  ///< the phase: index into the case's materials
   std::vector<std::int32_t> body;      ///< rigid body index into `bodies`, -1 when none
+  /// A rigid member's place in its body's reference frame, s_i = R(q)^T (r_i - r_g); zero for
+  /// particles of no body. The rigid update places members at r_g + R(q) s_i exactly.
+  std::vector<Vec<D>> body_offset;
   std::vector<double> shearing_time;   ///< s in shear failure so far (VGM's t - t_f, (3.18))
   std::vector<double> shear_rate;  ///< 1/s, (3.16), as the solver's last viscosity update saw it
   std::vector<double> viscosity;   ///< Pa s, the law's effective viscosity at that shear rate
@@ -73,6 +79,7 @@ struct Particles {
     free_surface.push_back(0);
     material.push_back(static_cast<std::uint8_t>(seed.material));
     body.push_back(seed.body);
+    body_offset.push_back(Vec<D>::Zero());
     shearing_time.push_back(0.0);
     shear_rate.push_back(0.0);
     viscosity.push_back(0.0);
@@ -98,6 +105,7 @@ struct Particles {
     f(std::string_view{"free_surface"}, free_surface, FieldRole::Value);
     f(std::string_view{"material"}, material, FieldRole::Value);
     f(std::string_view{"body"}, body, FieldRole::Value);
+    f(std::string_view{"body_offset"}, body_offset, FieldRole::Value);
     f(std::string_view{"shearing_time"}, shearing_time, FieldRole::Value);
     f(std::string_view{"shear_rate"}, shear_rate, FieldRole::Value);
     f(std::string_view{"viscosity"}, viscosity, FieldRole::Value);

@@ -110,6 +110,12 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
       p.size(), p.count(ParticleType::Fluid), p.count(ParticleType::Wall),
       p.count(ParticleType::DummyWall), config.run.spacing, solver.adaptive() ? "<= " : "",
       config.run.time_step, solver.describe(), thread_count()));
+  if (config.aggregate) {
+    std::size_t members = 0;
+    for (auto b : p.body) members += (b >= 0);
+    out.log(fmt::format("{} | {} clusters of {} elementary particles", config.aggregate->description,
+                        p.bodies.size(), members));
+  }
 
   const RunSchedule schedule(config.run, solver.adaptive());
   auto view = [&] {

@@ -17,8 +17,9 @@ namespace freshflow {
 
 enum class HookPoint { Before, After };
 
-/// What a hook sees: the stage it runs at, the step being taken (counted from 1) and its start
-/// time t^n, and the particles with the method's working fields at that point. `position` and
+/// What a hook sees: the stage it runs at, the step being taken (counted from 1), its start
+/// time t^n and its length dt (WCSPH: known from its `time_step` stage on, the last step's
+/// before it), and the particles with the method's working fields at that point. `position` and
 /// `velocity` are the fields the step is advancing, which are not always the particles' own:
 /// I-MPS's temporary positions r* and its predicted velocity u** (stages "viscosity" to
 /// "correct"); WCSPH advances the particles' fields themselves. A hook may change the
@@ -29,6 +30,7 @@ struct StageContext {
   HookPoint point;
   long step;
   double time;
+  double time_step;
   Particles<D>& particles;
   const std::vector<Vec<D>>& position;
   const std::vector<Vec<D>>& velocity;

@@ -79,7 +79,7 @@ Particles<3> particles_with_a_body() {
   for (std::size_t i = 0; i < c.position.size(); ++i) {
     ParticleSeed<3> s;
     s.position = c.position[i];
-    s.type = ParticleType::RigidMember;
+    s.type = ParticleType::Fluid;
     s.material = 1;
     s.body = 0;
     p.add(s);

@@ -327,8 +327,14 @@ void ImpsSolver<D>::step() {
   working_position_ = &particles_.position;
   working_velocity_ = &particles_.velocity;
   stages_.run([this](std::string_view stage, HookPoint point) {
-    return StageContext<D>{
-        stage, point, step_ + 1, time_, particles_, *working_position_, *working_velocity_};
+    return StageContext<D>{stage,
+                           point,
+                           step_ + 1,
+                           time_,
+                           config_.run.time_step,
+                           particles_,
+                           *working_position_,
+                           *working_velocity_};
   });
   time_ += config_.run.time_step;
   if (const std::size_t inside = count_fluid_inside_walls(); inside > 0) {

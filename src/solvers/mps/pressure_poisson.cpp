@@ -15,8 +15,7 @@ bool PressurePoisson<D>::is_unknown(const Particles<D>& p, std::size_t i) {
 template <int D>
 bool PressurePoisson<D>::has_row(const Particles<D>& p, std::size_t i) {
   const auto t = p.type[i];
-  return t == ParticleType::Fluid || t == ParticleType::RigidMember ||
-         (t == ParticleType::Wall && p.wall_layer[i] == 0);
+  return t == ParticleType::Fluid || (t == ParticleType::Wall && p.wall_layer[i] == 0);
 }
 
 template <int D>

@@ -51,7 +51,7 @@ struct PressureProblem {
 template <int D>
 class PressurePoisson {
  public:
-  /// Which particles carry a pressure unknown: fluid, rigid members and first-layer walls that
+  /// Which particles carry a pressure unknown: fluid (aggregate members too) and first-layer walls that
   /// are not on the free surface.
   static bool is_unknown(const Particles<D>& p, std::size_t i);
   /// Which particles have a row: the same without the free-surface test. A free-surface

@@ -235,8 +235,9 @@ void WcsphSolver<D>::step(double until) {
   until_ = until;
   step_end_ = std::numeric_limits<double>::quiet_NaN();
   stages_.run([this](std::string_view stage, HookPoint point) {
-    return StageContext<D>{
-        stage, point, step_ + 1, time_, particles_, particles_.position, particles_.velocity};
+    const double dt = std::isnan(step_end_) ? dt_ : clipped_.dt;
+    return StageContext<D>{stage, point,      step_ + 1,          time_, dt,
+                           particles_, particles_.position, particles_.velocity};
   });
   dt_ = clipped_.dt;
   time_ = step_end_;

@@ -1,0 +1,74 @@
+// Geometry `settling`: its `settling.*` keys, builder and probe (settling.hpp) behind Geometry.
+
+#include <fmt/format.h>
+
+#include "cases/registry.hpp"
+#include "cases/settling/settling.hpp"
+#include "cases/spans.hpp"
+#include "core/errors.hpp"
+
+namespace freshflow {
+namespace {
+
+class Settling final : public DimensionalGeometry<Settling> {
+ public:
+  explicit Settling(const SettlingParams& p) : p_(p) {}
+
+  /// L of (3.31): the mortar's height.
+  double characteristic_length() const override { return p_.box_height; }
+  bool places_aggregate() const override { return true; }
+
+  template <int D>
+  BuiltGeometry<D> build_in(const CaseContext& c) const {
+    const Material& aggregate = *c.aggregate;  // the reader refused a case without one
+    BuiltGeometry<D> built;
+    built.particles = build_settling<D>(p_, aggregate.density, c.run.spacing, c.wall_layers);
+    const SettlingPhases phases{c.material.density, plastic_viscosity(c.material.rheology),
+                                unloaded_yield_stress(c.material.rheology), aggregate.density,
+                                c.run.gravity};
+    built.probes.push_back(make_settling_probe<D>(p_, phases));
+    return built;
+  }
+
+ private:
+  SettlingParams p_;
+};
+
+std::unique_ptr<const Geometry> read_settling(io::CaseReader& r, const CaseContext& c) {
+  using io::Limits;
+  if (!c.aggregate)
+    throw InputError("aggregate.density",
+                     "the settling geometry needs the aggregate: add an [aggregate] table with "
+                     "its density (kg/m3)");
+  SettlingParams p;
+  p.aggregate_diameter = r.real("settling.aggregate_diameter", Limits::positive(), "m");
+  r.choice("settling.aggregate_shape", "round", {"round"});
+  p.box_width = read_span(r, "settling.box_width", c.run.spacing);
+  p.box_height = read_span(r, "settling.box_height", c.run.spacing);
+  const double d = p.aggregate_diameter;
+  if (d >= p.box_width)
+    throw InputError("settling.aggregate_diameter",
+                     fmt::format("{:g} m does not fit between the side walls ({:g} m apart): give "
+                                 "less than {:g} m",
+                                 d, p.box_width, p.box_width));
+  p.release_height = r.real("settling.release_height", Limits::positive(), "m");
+  if (p.release_height < 0.5 * d || p.release_height > p.box_height - 0.5 * d)
+    throw InputError("settling.release_height",
+                     fmt::format("{:g} m puts the aggregate outside the mortar (floor 0, surface "
+                                 "{:g} m): give {:g} to {:g} m",
+                                 p.release_height, p.box_height, 0.5 * d, p.box_height - 0.5 * d));
+  if (c.aggregate->density <= c.material.density)
+    throw InputError("aggregate.density",
+                     fmt::format("{:g} kg/m3 is not heavier than the mortar ({:g} kg/m3): it would "
+                                 "not settle",
+                                 c.aggregate->density, c.material.density));
+  return std::make_unique<Settling>(p);
+}
+
+}  // namespace
+
+GeometryKind settling_geometry() {
+  return {"settling", read_settling};
+}
+
+}  // namespace freshflow
