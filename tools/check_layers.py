@@ -4,9 +4,9 @@
     tools/check_layers.py [--root DIR] [--expect PATH:LINE ...]
 
 A file may include files of its own folder and of the folders of lower rank. Folders of one
-rank are siblings and include nothing of each other (solvers/mps and solvers/sph; models and
-mixture). A geometry (cases/) serves both methods, so it includes nothing of either method's
-own folder. Every folder under src/ must have a rank: a new one is added here and in
+rank are siblings and include nothing of each other (solvers/mps and solvers/sph; models,
+mixture and aggregate). A geometry (cases/) serves both methods, so it includes nothing of
+either method's own folder. Every folder under src/ must have a rank: a new one is added here and in
 docs/architecture.md. Exit 0 when every include keeps the order, else 1 with one line per
 wrong include (file:line, what it includes, and why that is wrong). With --expect (the check's
 own test, on a tree of deliberately wrong includes), exit 0 exactly when the wrong includes
@@ -21,7 +21,8 @@ import sys
 RANKS = [
     ["core"],                   # particles, vectors, neighbour search, errors, parallel loop
     ["io"],                     # file formats: strict case reader, VTK, atomic files, bytes
-    ["models", "mixture"],      # rheology and slip laws, kernels, wall motions; mixture laws
+    ["models", "mixture", "aggregate"],  # rheology, slip laws, kernels, wall motions; mixture
+                                         # laws; the coarse-aggregate generator
     ["pumping"],                # analytical pumping models
     ["linalg"],                 # sparse solvers
     ["solvers"],                # what both methods share: stepper, stages, state, operators

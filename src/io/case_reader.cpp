@@ -250,6 +250,17 @@ std::string CaseReader::choice(const std::string& key, const std::vector<std::st
   return choice(key, options.front(), options);
 }
 
+namespace {
+
+/// The number of a TOML element, or nothing for another type.
+std::optional<double> number_of(const toml::node& element) {
+  if (const auto* f = element.as_floating_point()) return f->get();
+  if (const auto* i = element.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::vector<double> CaseReader::real_list(const std::string& key,
                                           const std::vector<double>& fallback, Limits limits,
                                           const std::string& unit) {
@@ -261,21 +272,52 @@ std::vector<double> CaseReader::real_list(const std::string& key,
       throw InputError(key, fmt::format("must be an array of numbers, got {}", type_name(*node)));
     out.clear();
     for (const auto& element : *array) {
-      double x;
-      if (const auto* f = element.as_floating_point())
-        x = f->get();
-      else if (const auto* i = element.as_integer())
-        x = static_cast<double>(i->get());
-      else
-        throw InputError(key, "must be an array of numbers");
-      if (!std::isfinite(x) || !limits.admits(x))
+      const auto x = number_of(element);
+      if (!x) throw InputError(key, "must be an array of numbers");
+      if (!std::isfinite(*x) || !limits.admits(*x))
         throw InputError(key, fmt::format("every entry must be {}, got {}", limits.describe(unit),
-                                          format_number(x)));
-      out.push_back(x);
+                                          format_number(*x)));
+      out.push_back(*x);
     }
   }
   toml::array resolved;
   for (double x : out) resolved.push_back(x);
+  record(key, std::move(resolved));
+  return out;
+}
+
+std::vector<std::array<double, 2>> CaseReader::real_pairs(
+    const std::string& key, const std::vector<std::array<double, 2>>& fallback, Limits limits,
+    const std::string& unit) {
+  const auto* node = find(key);
+  std::vector<std::array<double, 2>> out = fallback;
+  if (node != nullptr) {
+    const auto* array = node->as_array();
+    if (array == nullptr)
+      throw InputError(
+          key, fmt::format("must be an array of pairs [[a, b], ...], got {}", type_name(*node)));
+    out.clear();
+    for (const auto& element : *array) {
+      const auto* pair = element.as_array();
+      if (pair == nullptr || pair->size() != 2)
+        throw InputError(key, fmt::format("must be an array of pairs [[a, b], ...]: entry {} is "
+                                          "not a pair",
+                                          out.size() + 1));
+      std::array<double, 2> entry{};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const auto x = number_of(*pair->get(k));
+        if (!x)
+          throw InputError(key, fmt::format("entry {} must be a pair of numbers", out.size() + 1));
+        if (!std::isfinite(*x) || !limits.admits(*x))
+          throw InputError(key, fmt::format("every number must be {}, got {}",
+                                            limits.describe(unit), format_number(*x)));
+        entry[k] = *x;
+      }
+      out.push_back(entry);
+    }
+  }
+  toml::array resolved;
+  for (const auto& [a, b] : out) resolved.push_back(toml::array{a, b});
   record(key, std::move(resolved));
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include <array>
 #include <limits>
 #include <map>
 #include <optional>
@@ -62,6 +63,11 @@ class CaseReader {
   std::string choice(const std::string& key, const std::vector<std::string>& options);  // required
   std::vector<double> real_list(const std::string& key, const std::vector<double>& fallback,
                                 Limits limits, const std::string& unit);
+  /// A list of pairs of numbers, `[[a, b], ...]` (e.g. size classes [d_min, d_max]), each
+  /// number within `limits`.
+  std::vector<std::array<double, 2>> real_pairs(const std::string& key,
+                                                const std::vector<std::array<double, 2>>& fallback,
+                                                Limits limits, const std::string& unit);
 
   /// Marks every key under a section as known without reading it (3D-only keys in 2D).
   void ignore(const std::string& key);

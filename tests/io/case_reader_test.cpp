@@ -66,6 +66,32 @@ TEST(CaseReader, SetOverridesTakeTomlLiteralsOrBareWords) {
   EXPECT_NE(message_of([&] { r.set_override("no_equals_sign"); }).find("--set"), std::string::npos);
 }
 
+TEST(CaseReader, RealPairsAreCheckedAndRecordedInTheResolvedCase) {
+  auto r = reader_of("[aggregate]\nsize_classes_m = [[0.005, 0.01], [0.01, 2]]\n");
+  const auto pairs = r.real_pairs("aggregate.size_classes_m", {}, Limits::positive(), "m");
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_DOUBLE_EQ(pairs[0][0], 0.005);
+  EXPECT_DOUBLE_EQ(pairs[1][1], 2.0);  // an integer is a number
+  const auto fallback = r.real_pairs("aggregate.other", {{1.5, 2.5}}, Limits::positive(), "m");
+  EXPECT_DOUBLE_EQ(fallback[0][1], 2.5);
+  EXPECT_NO_THROW(r.finish());
+  // The resolved case reads back to the same pairs, the default included.
+  auto again = reader_of(r.resolved_text());
+  EXPECT_EQ(again.real_pairs("aggregate.size_classes_m", {}, Limits::positive(), "m"), pairs);
+  EXPECT_EQ(again.real_pairs("aggregate.other", {}, Limits::positive(), "m"), fallback);
+
+  for (const std::string bad : {"k = 0.5", "k = [0.5, 1.0]", "k = [[0.5, 1.0, 2.0]]",
+                                "k = [[0.5, \"a\"]]", "k = [[0.5, -1.0]]"}) {
+    auto b = reader_of(bad);
+    const auto message = message_of([&] { b.real_pairs("k", {}, Limits::positive(), "m"); });
+    EXPECT_EQ(message.rfind("k: ", 0), 0u) << bad << ": " << message;
+  }
+  auto negative = reader_of("k = [[0.5, -1.0]]");
+  EXPECT_NE(
+      message_of([&] { negative.real_pairs("k", {}, Limits::positive(), "m"); }).find("> 0 m"),
+      std::string::npos);
+}
+
 TEST(CaseReader, IgnoredKeysPassFinish) {
   auto r = reader_of("[column]\ndepth = 0.1\n");
   r.ignore("column.depth");
