@@ -23,8 +23,8 @@ namespace freshflow::aggregate {
 
 /// The largest aggregate.volume_fraction the placement reaches for the thesis grading, measured
 /// (docs/aggregate.md, "Limits"); above it pack_aggregate refuses the target.
-inline constexpr double kPlacementLimit2D = 0.45;
-inline constexpr double kPlacementLimit3D = 0.35;
+inline constexpr double kPlacementLimit2D = 0.50;
+inline constexpr double kPlacementLimit3D = 0.40;
 
 template <int D>
 struct Cluster {

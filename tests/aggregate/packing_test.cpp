@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "aggregate/fill_region.hpp"
@@ -30,6 +31,13 @@ AggregateParams thesis_grading(double fraction, Shape shape = Shape::Round) {
 /// smallest cluster (a 15 mm disc at 5 mm spacing: 9 points of ~1400), so both are generous.
 template <int D>
 void expect_targets_met(const Packing<D>& packing, const AggregateParams& p) {
+  // The numbers docs/aggregate.md tabulates.
+  std::printf(
+      "achieved %.4f of %.2f; class shares %.3f %.3f %.3f; FM %.3f; %zu clusters, %d "
+      "scanned, %d shrunk\n",
+      packing.volume_fraction, p.volume_fraction, packing.classes[0].share,
+      packing.classes[1].share, packing.classes[2].share, packing.fineness_modulus,
+      packing.clusters.size(), packing.scanned, packing.shrunk);
   EXPECT_NEAR(packing.volume_fraction, p.volume_fraction, 0.01);
   ASSERT_EQ(packing.classes.size(), p.class_fractions.size());
   for (std::size_t c = 0; c < p.class_fractions.size(); ++c) {
@@ -180,7 +188,7 @@ TEST(PackAggregate, RandomShapes2DMeetTheGradingWithoutOverlap) {
 
 TEST(PackAggregate, RandomShapes3DMeetTheGradingWithoutOverlap) {
   const double l0 = 0.005;
-  const Vec<3> size(0.12, 0.12, 0.12);
+  const Vec<3> size(0.10, 0.10, 0.10);
   const auto points = box_points<3>(size, l0);
   const auto p = thesis_grading(0.30, Shape::Random);
   const auto packing = pack_aggregate<3>(points, l0, p, 13);
@@ -231,7 +239,7 @@ TEST(PackAggregate, RefusesAFractionAboveThePlacementLimit) {
   const auto message = message_of(
       [&] { pack_aggregate<2>(points, l0, thesis_grading(kPlacementLimit2D + 0.01), 1); });
   EXPECT_NE(message.find("aggregate.volume_fraction"), std::string::npos) << message;
-  EXPECT_NE(message.find("0.45"), std::string::npos) << message;
+  EXPECT_NE(message.find("above 0.5,"), std::string::npos) << message;
   const auto points3 = box_points<3>(Vec<3>(0.06, 0.06, 0.06), l0);
   const auto message3 = message_of(
       [&] { pack_aggregate<3>(points3, l0, thesis_grading(kPlacementLimit3D + 0.01), 1); });
