@@ -9,8 +9,9 @@
 // [d_min, d_max) until the class holds its share f_c phi N of the N points (the last one shrunk
 // towards the points left, not below d_min, and left out where it would overshoot by more than
 // it fills); each is placed by random sequential addition (RSA) on the lattice points, then,
-// where 64 random tries fail, by a scan of every point in a fresh random order (the first
-// feasible point of a random order is a uniform draw among the feasible ones). docs/aggregate.md.
+// where 64 random tries fail, at the first feasible point of a scan in lattice order (the
+// vertical axis slowest) from a random start; where no point takes it, it is shrunk halfway to
+// d_min (up to 3 times), then to d_min. docs/aggregate.md.
 
 #include <cstdint>
 #include <vector>
