@@ -25,16 +25,16 @@ std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Mate
   if (given_mu) {
     mu = *given_mu;
     tau = given_tau.value_or(0.0);
-    out.description = fmt::format("given: plastic viscosity {:.6g} Pa s, yield stress {:.6g} Pa",
-                                  mu, tau);
+    out.description =
+        fmt::format("given: plastic viscosity {:.6g} Pa s, yield stress {:.6g} Pa", mu, tau);
   } else {
     if (given_tau)
       throw InputError("aggregate.yield_stress",
                        "given without aggregate.plastic_viscosity: give both, or neither to "
                        "compute them from the mortar's by (4.11)-(4.15)");
     mixture::CaSystem system;
-    system.p.max_packing = r.real("aggregate.max_packing_fraction",
-                                  Limits::above_up_to(0.0, 1.0), "");
+    system.p.max_packing =
+        r.real("aggregate.max_packing_fraction", Limits::above_up_to(0.0, 1.0), "");
     if (!mixture::CaSystem::in_fitted_range(system.p.max_packing))
       throw InputError("aggregate.max_packing_fraction",
                        fmt::format("{:g} is outside (0.52, 0.74), the range in which (4.13) was "
@@ -42,11 +42,11 @@ std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Mate
                                    system.p.max_packing));
     system.p.intrinsic_viscosity = r.real("aggregate.intrinsic_viscosity",
                                           system.p.intrinsic_viscosity, Limits::positive(), "");
-    system.p.intrinsic_yield_stress = r.real(
-        "aggregate.intrinsic_yield_stress", system.p.intrinsic_yield_stress, Limits::positive(), "");
-    system.p.phi_prime_override =
-        r.real("aggregate.system_volume_fraction", 0.0,
-               Limits::between(0.0, system.p.max_packing), "");
+    system.p.intrinsic_yield_stress =
+        r.real("aggregate.intrinsic_yield_stress", system.p.intrinsic_yield_stress,
+               Limits::positive(), "");
+    system.p.phi_prime_override = r.real("aggregate.system_volume_fraction", 0.0,
+                                         Limits::between(0.0, system.p.max_packing), "");
     if (system.p.phi_prime_override >= system.p.max_packing)
       throw InputError("aggregate.system_volume_fraction",
                        "must be below aggregate.max_packing_fraction");
@@ -66,9 +66,9 @@ std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Mate
   } else {
     out.material.rheology = Newtonian{{mu}};
   }
-  out.description = fmt::format("aggregate: density {:g} kg/m3; CA system ({}) {}",
-                                out.material.density, rheology_name(out.material.rheology),
-                                out.description);
+  out.description =
+      fmt::format("aggregate: density {:g} kg/m3; CA system ({}) {}", out.material.density,
+                  rheology_name(out.material.rheology), out.description);
   return out;
 }
 

@@ -60,6 +60,8 @@ ImpsParams read_mps(CaseReader& r) {
   p.no_slip_ghosts = r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
                          ? ImpsParams::NoSlipGhosts::Implicit
                          : ImpsParams::NoSlipGhosts::Lagged;
+  p.rigid_projections =
+      static_cast<int>(r.integer("mps.rigid_projections", p.rigid_projections, 1, 50));
   return p;
 }
 

@@ -3,7 +3,6 @@
 #include "analysis/applicability_probe.hpp"
 #include "core/errors.hpp"
 #include "solvers/mps/imps_stepper.hpp"
-#include "solvers/rigid_clusters.hpp"
 #include "solvers/sph/tait_eos.hpp"
 #include "solvers/sph/wcsph_solver.hpp"
 
@@ -20,20 +19,15 @@ double wcsph_sound_speed(const config::CaseConfig& config, double gravity) {
                    "from: give it (m/s)");
 }
 
-namespace {
-
 template <int D>
-std::unique_ptr<Stepper<D>> make_method(const config::CaseConfig& config, const RunParams& run,
-                                        CaseParticles<D> particles,
-                                        std::vector<std::unique_ptr<Probe<D>>>& probes) {
+std::unique_ptr<Stepper<D>> make_stepper(const config::CaseConfig& config, const RunParams& run,
+                                         CaseParticles<D> particles,
+                                         std::vector<std::unique_ptr<Probe<D>>>& probes) {
   if (config.run.method != "wcsph")
-    return std::make_unique<ImpsStepper<D>>(ImpsConfig{run,
-                                                       config.mps,
-                                                       config.materials(),
-                                                       config.viscosity_solver,
-                                                       config.pressure_solver,
-                                                       config.wall},
-                                            std::move(particles));
+    return std::make_unique<ImpsStepper<D>>(
+        ImpsConfig{run, config.mps, config.materials(), config.viscosity_solver,
+                   config.pressure_solver, config.wall},
+        std::move(particles));
   const double c0 = wcsph_sound_speed(config, run.gravity);
   ApplicabilityInput in;
   in.density = config.material.density;
@@ -46,21 +40,6 @@ std::unique_ptr<Stepper<D>> make_method(const config::CaseConfig& config, const 
   return std::make_unique<WcsphSolver<D>>(
       WcsphConfig{run, config.sph, config.materials(), c0, config.wall, config.viscosity_solver},
       std::move(particles));
-}
-
-}  // namespace
-
-template <int D>
-std::unique_ptr<Stepper<D>> make_stepper(const config::CaseConfig& config, const RunParams& run,
-                                         CaseParticles<D> particles,
-                                         std::vector<std::unique_ptr<Probe<D>>>& probes) {
-  const bool has_bodies = !particles.particles.bodies.empty();
-  auto stepper = make_method<D>(config, run, std::move(particles), probes);
-  if (has_bodies)  // the aggregate clusters' rigid motion after the fluid step (thesis 4.3.4)
-    stepper->add_hook(stepper->moved_stage(), HookPoint::After, [](const StageContext<D>& c) {
-      move_rigid_bodies(c.particles, c.time_step);
-    });
-  return stepper;
 }
 
 template std::unique_ptr<Stepper<2>> make_stepper(const config::CaseConfig&, const RunParams&,

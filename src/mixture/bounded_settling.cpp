@@ -10,8 +10,8 @@ double faxen_cylinder_mobility(double radius, double wall_distance) {
   return std::log(1.0 / k) - 0.9157 + k2 * (1.7244 + k2 * (-1.7302 + k2 * (2.4056 - 4.5913 * k2)));
 }
 
-double cylinder_between_walls_speed(double density_difference, double radius,
-                                    double wall_distance, double viscosity, double gravity) {
+double cylinder_between_walls_speed(double density_difference, double radius, double wall_distance,
+                                    double viscosity, double gravity) {
   // drho g pi a^2 = 4 pi mu U / bracket  ->  U = drho g a^2 bracket / (4 mu)
   return density_difference * gravity * radius * radius *
          faxen_cylinder_mobility(radius, wall_distance) / (4.0 * viscosity);

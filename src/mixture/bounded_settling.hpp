@@ -21,9 +21,8 @@ double faxen_cylinder_mobility(double radius, double wall_distance);
 
 /// The terminal speed (m/s, downward positive) of a cylinder of radius a midway between walls
 /// at distance l from its axis, density difference drho (kg/m3), medium viscosity mu (Pa s).
-double cylinder_between_walls_speed(double density_difference, double radius,
-                                    double wall_distance, double viscosity,
-                                    double gravity = kStandardGravity);
+double cylinder_between_walls_speed(double density_difference, double radius, double wall_distance,
+                                    double viscosity, double gravity = kStandardGravity);
 
 /// Haberman & Sayre's wall factor K for a sphere on the axis of a tube (a/R < 1).
 double haberman_sayre_factor(double radius, double tube_radius);

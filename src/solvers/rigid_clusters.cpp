@@ -71,7 +71,7 @@ void attach_bodies(Particles<D>& particles, double member_mass) {
 }
 
 template <int D>
-void move_rigid_bodies(Particles<D>& particles, double dt) {
+void move_rigid_bodies(Particles<D>& particles, double dt, bool again) {
   const auto members = body_members(particles);
   const auto update = [&](std::size_t b) {
     const auto& list = members[b];
@@ -84,7 +84,8 @@ void move_rigid_bodies(Particles<D>& particles, double dt) {
       velocity += as_3d<D>(particles.velocity[i]), centre += as_3d<D>(particles.position[i]);
     velocity /= count;
     centre /= count;
-    // (4.16)-(4.18) with the arms where the members stood at the step's start.
+    // (4.16)-(4.18) with the arms where the members stood at the step's start (again: where the
+    // last update placed them).
     const Eigen::Matrix3d turn = body.orientation.toRotationMatrix();
     std::vector<Eigen::Vector3d> arms;
     arms.reserve(list.size());
@@ -94,10 +95,12 @@ void move_rigid_bodies(Particles<D>& particles, double dt) {
       angular_momentum += m * arms.back().cross(as_3d<D>(particles.velocity[i]) - velocity);
     }
     const Eigen::Vector3d omega = angular_velocity_of<D>(inertia_of(arms, m), angular_momentum);
-    const double angle = omega.norm() * dt;
+    const Eigen::Vector3d turn_rate =
+        again ? Eigen::Vector3d(omega - body.angular_velocity) : omega;
+    const double angle = turn_rate.norm() * dt;
     if (angle > 0.0)
       body.orientation =
-          (Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega.normalized())) * body.orientation)
+          (Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn_rate.normalized())) * body.orientation)
               .normalized();
     const Eigen::Matrix3d turned = body.orientation.toRotationMatrix();
     for (std::size_t k = 0; k < list.size(); ++k)
@@ -124,7 +127,7 @@ template void attach_bodies(Particles<2>&, double);
 template void attach_bodies(Particles<3>&, double);
 template std::vector<std::vector<std::size_t>> body_members(const Particles<2>&);
 template std::vector<std::vector<std::size_t>> body_members(const Particles<3>&);
-template void move_rigid_bodies(Particles<2>&, double);
-template void move_rigid_bodies(Particles<3>&, double);
+template void move_rigid_bodies(Particles<2>&, double, bool);
+template void move_rigid_bodies(Particles<3>&, double, bool);
 
 }  // namespace freshflow

@@ -40,7 +40,11 @@ std::vector<std::vector<std::size_t>> body_members(const Particles<D>& particles
 /// The rigid update above, for every body, after a fluid step of length dt that moved the
 /// members to r_i' with velocities u_i' (the particles' own position and velocity). Updates
 /// Particles::bodies (centre, orientation, velocity, angular velocity, world inertia).
+/// `again` = true for a further update in the same step (a further pressure projection moved
+/// the members of bodies updated once already): the arms are then where the members stand
+/// now, and the body turns only by the change of omega times dt, so that over the step it turns
+/// by the last omega times dt.
 template <int D>
-void move_rigid_bodies(Particles<D>& particles, double dt);
+void move_rigid_bodies(Particles<D>& particles, double dt, bool again = false);
 
 }  // namespace freshflow

@@ -31,9 +31,6 @@ class Stepper {
   /// Calls `hook` before or after every run of the named stage (stages.hpp); throws
   /// std::invalid_argument for a stage this method's step does not have.
   virtual void add_hook(std::string_view stage, HookPoint point, StageHook<D> hook) = 0;
-  /// The stage after which every particle stands at its new place with its new velocity: the
-  /// rigid update of the aggregate clusters runs after it (solvers/rigid_clusters.hpp).
-  virtual std::string_view moved_stage() const = 0;
   /// Whether the step is adaptive (WCSPH) or fixed at `run.time_step` (I-MPS).
   virtual bool adaptive() const = 0;
 

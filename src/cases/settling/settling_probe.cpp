@@ -38,11 +38,11 @@ class SettlingProbe final : public Probe<D> {
     s["ca_displacement_m"] = (end_ - start_).norm();
     s["ca_equivalent_diameter_m"] = equivalent_diameter();
     s["ca_elementary_particles"] = members_;
-    s["ca_reynolds_number"] =
-        phases_.mortar_density * std::abs(v) * equivalent_diameter() / phases_.mortar_plastic_viscosity;
-    s["ca_yield_number"] = phases_.mortar_yield_stress /
-                           ((phases_.aggregate_density - phases_.mortar_density) *
-                            phases_.gravity * equivalent_diameter());
+    s["ca_reynolds_number"] = phases_.mortar_density * std::abs(v) * equivalent_diameter() /
+                              phases_.mortar_plastic_viscosity;
+    s["ca_yield_number"] =
+        phases_.mortar_yield_stress / ((phases_.aggregate_density - phases_.mortar_density) *
+                                       phases_.gravity * equivalent_diameter());
     s["theory"]["ca_settling_velocity_m_s"] = theory_speed();
   }
 

@@ -51,6 +51,12 @@ struct ImpsParams {
   /// unknown fluid velocities (a nonsymmetric matrix: the viscosity solve needs bicgstab).
   enum class NoSlipGhosts { Lagged, Implicit };
   NoSlipGhosts no_slip_ghosts = NoSlipGhosts::Lagged;
+  /// Pressure projections a step when the case has rigid aggregate clusters
+  /// (`mps.rigid_projections`): the pressure solve treats their members as fluid, so after each
+  /// rigid update the fluid at a body's surface is compressed or stretched again; each further
+  /// projection solves for the pressure that removes that and updates the bodies again,
+  /// alternating towards the motion that is both incompressible and rigid (docs/dpmp.md).
+  int rigid_projections = 4;
 };
 
 }  // namespace freshflow

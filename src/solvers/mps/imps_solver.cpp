@@ -14,6 +14,7 @@
 #include "solvers/mps/pressure_gradient.hpp"
 #include "solvers/mps/projected_viscosity.hpp"
 #include "solvers/particle_fields.hpp"
+#include "solvers/rigid_clusters.hpp"
 
 namespace freshflow {
 template <int D>
@@ -52,6 +53,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
   predicted_position_.resize(n);
   predicted_velocity_.resize(n);
   predicted_density_.resize(n);
+  no_offset_.assign(n, 0.0);
   applied_pressure_acceleration_.assign(n, Vec<D>::Zero());
   build_stages();
 }
@@ -185,6 +187,11 @@ void ImpsSolver<D>::predict_positions() {
   });
   working_position_ = &predicted_position_;
   find_neighbors(predicted_position_, "temporary positions");
+  measure_predicted_density();
+}
+
+template <int D>
+void ImpsSolver<D>::measure_predicted_density() {
   const double threshold = config_.mps.surface_threshold * ops_.n0();
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!needs_neighbors_[i]) {
@@ -200,33 +207,63 @@ void ImpsSolver<D>::predict_positions() {
 }
 
 template <int D>
-void ImpsSolver<D>::solve_pressure() {
+void ImpsSolver<D>::solve_pressure(bool correction) {
   const auto start = std::chrono::steady_clock::now();
   const bool mixed = config_.mps.pressure_source == ImpsParams::Source::Mixed;
-  const PressureProblem<D> problem{predicted_position_,
-                                   predicted_velocity_,
-                                   mixed ? particles_.number_density : predicted_density_,
-                                   density_,
-                                   pressure_offset_,
-                                   search_,
-                                   config_.run.time_step,
-                                   mixed ? 1.0 : 0.0,
-                                   config_.mps.density_relaxation,
-                                   pressure_reference_.has_value()};
+  const PressureProblem<D> problem{
+      predicted_position_,
+      predicted_velocity_,
+      mixed && !correction ? particles_.number_density : predicted_density_,
+      density_,
+      correction ? no_offset_ : pressure_offset_,
+      search_,
+      config_.run.time_step,
+      mixed ? 1.0 : 0.0,
+      config_.mps.density_relaxation,
+      pressure_reference_.has_value()};
   const auto& solver = config_.pressure_solver;
   const auto report = poisson_.solve(problem, ops_, solver, particles_);
-  stats_.pressure_iterations = report.iterations;
+  stats_.pressure_iterations += report.iterations;
   stats_.pressure_residual = report.relative_residual;
   stats_.pressure_unknowns = poisson_.unknowns();
   if (!report.converged) {
     fail_unconverged("pressure", report, solver);
   }
   // A closed domain's pressure level is arbitrary (fixed at its reference particle): no clamp.
-  if (config_.mps.clamp_negative_pressure && !pressure_reference_)
+  if (config_.mps.clamp_negative_pressure && !pressure_reference_ && !correction)
     for_each_index(particles_.size(), [&](std::size_t i) {
       particles_.pressure[i] = std::max(particles_.pressure[i], 0.0);
     });
-  stats_.pressure_seconds = seconds_since(start);
+  stats_.pressure_seconds += seconds_since(start);
+}
+
+/// The rigid update of the aggregate clusters (rigid_clusters.hpp), then
+/// `mps.rigid_projections` - 1 further projections: the pressure solve moved the members as
+/// fluid, and the rigid update moved them back into their bodies, which compresses or
+/// stretches the fluid at the bodies' surfaces again; a further pressure correction, solved
+/// from the density error where the particles now stand, and a further rigid update
+/// alternate towards a motion both incompressible and rigid (docs/dpmp.md, "Why more than
+/// one projection").
+template <int D>
+void ImpsSolver<D>::project_rigid_bodies() {
+  const double dt = config_.run.time_step;
+  move_rigid_bodies(particles_, dt);
+  for (int k = 1; k < config_.mps.rigid_projections; ++k) {
+    predicted_position_ = particles_.position;
+    predicted_velocity_ = particles_.velocity;
+    find_neighbors(predicted_position_, "rigid projection");
+    measure_predicted_density();
+    const std::vector<double> pressure = particles_.pressure;
+    std::fill(particles_.pressure.begin(), particles_.pressure.end(), 0.0);
+    solve_pressure(true);
+    correct();
+    const bool clamp = config_.mps.clamp_negative_pressure && !pressure_reference_;
+    for_each_index(particles_.size(), [&](std::size_t i) {
+      particles_.pressure[i] += pressure[i];
+      if (clamp) particles_.pressure[i] = std::max(particles_.pressure[i], 0.0);
+    });
+    move_rigid_bodies(particles_, dt, true);
+  }
 }
 
 template <int D>
@@ -308,6 +345,7 @@ void ImpsSolver<D>::build_stages() {
   stages_.add("predict_positions", [this] { predict_positions(); });
   stages_.add("pressure", [this] { solve_pressure(); });
   stages_.add("correct", [this] { correct(); });
+  if (!particles_.bodies.empty()) stages_.add("rigid_bodies", [this] { project_rigid_bodies(); });
   stages_.add("check", [this] {
     check_state();
     advance_shearing_time(particles_, particles_.shear_rate, config_.materials,

@@ -106,8 +106,13 @@ class ImpsSolver : private SolverCore<D> {
   void apply_last_pressure();   // mps.pressure_predictor: before stage 3
   void remove_last_pressure();  // and after it
   void predict_positions();     // stage 5
-  void solve_pressure();        // stage 6
+  void measure_predicted_density();  // n* and the free-surface flags at r*
+  /// Stage 6; `correction`: a further projection's pressure, solved from the density error
+  /// left where the particles stand, without the dummy walls' hydrostatic offsets and not
+  /// clamped (it is added to the step's pressure).
+  void solve_pressure(bool correction = false);
   void correct();               // stage 7
+  void project_rigid_bodies();  // after stage 7, with aggregate clusters (docs/dpmp.md)
   void check_state() const;
   /// Fluid particles closer than one spacing to a dummy wall particle (wall layer >= 1): past
   /// the first layer's plane, inside the wall. Legitimately the nearest dummy is 1.5 l0 away
@@ -139,6 +144,7 @@ class ImpsSolver : private SolverCore<D> {
   PressurePoisson<D> poisson_;
   std::vector<double> density_;
   std::vector<double> pressure_offset_;  // hydrostatic offset of each dummy wall
+  std::vector<double> no_offset_;        // zeros: a correction's dummy offsets
   std::vector<std::uint8_t> needs_neighbors_;
   std::vector<Vec<D>> predicted_position_;  // r*
   std::vector<Vec<D>> predicted_velocity_;  // u**

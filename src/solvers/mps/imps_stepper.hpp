@@ -21,7 +21,6 @@ class ImpsStepper final : public Stepper<D> {
     solver_.add_hook(stage, point, std::move(hook));
   }
   bool adaptive() const override { return false; }
-  std::string_view moved_stage() const override { return "correct"; }
   const Particles<D>& particles() const override { return solver_.particles(); }
   double time() const override { return solver_.time(); }
   long step_index() const override { return solver_.step_index(); }

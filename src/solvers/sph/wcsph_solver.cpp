@@ -10,6 +10,7 @@
 #include "core/parallel.hpp"
 #include "models/rheology/shearing_clock.hpp"
 #include "solvers/particle_fields.hpp"
+#include "solvers/rigid_clusters.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"
 
@@ -220,6 +221,8 @@ void WcsphSolver<D>::build_stages() {
     step_end_ = clipped_.lands ? until_ : time_ + clipped_.dt;
   });
   stages_.add("advance", [this] { advance(clipped_.dt); });
+  if (!particles_.bodies.empty())  // the aggregate clusters' rigid motion (rigid_clusters.hpp)
+    stages_.add("rigid_bodies", [this] { move_rigid_bodies(particles_, clipped_.dt); });
   stages_.add("check", [this] {
     update_pressure();
     update_wall_pressure();
@@ -236,8 +239,8 @@ void WcsphSolver<D>::step(double until) {
   step_end_ = std::numeric_limits<double>::quiet_NaN();
   stages_.run([this](std::string_view stage, HookPoint point) {
     const double dt = std::isnan(step_end_) ? dt_ : clipped_.dt;
-    return StageContext<D>{stage, point,      step_ + 1,          time_, dt,
-                           particles_, particles_.position, particles_.velocity};
+    return StageContext<D>{stage, point,      step_ + 1,           time_,
+                           dt,    particles_, particles_.position, particles_.velocity};
   });
   dt_ = clipped_.dt;
   time_ = step_end_;

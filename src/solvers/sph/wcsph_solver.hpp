@@ -65,7 +65,6 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
     stages_.add_hook(stage, point, std::move(hook));
   }
   bool adaptive() const override { return true; }
-  std::string_view moved_stage() const override { return "advance"; }
   const Particles<D>& particles() const override { return particles_; }
   double time() const override { return time_; }
   long step_index() const override { return step_; }
