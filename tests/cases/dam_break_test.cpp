@@ -59,6 +59,23 @@ TEST(DamBreakFront, IgnoresStrayParticlesAndWalls) {
   EXPECT_EQ(front.stray_particles, 3);
 }
 
+TEST(DamBreakFront, BackHeightIsTheTopOfTheMainBodyAtTheBackWall) {
+  // A wedge against the wall x = 0: column i (centres at (i + 1/2) l0) is 8 - i particles high.
+  // The back height is the top of column 0 plus l0/2, 8 l0; a droplet above it does not count.
+  const double l0 = 0.01;
+  Particles<2> p;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8 - i; ++j) p.add({Vec<2>((i + 0.5) * l0, (j + 0.5) * l0)});
+  p.add({Vec<2>(0.5 * l0, 12.5 * l0)});  // 4.5 l0 above the top: a separate cluster
+  const auto front = main_body_front(p, l0);
+  EXPECT_NEAR(front.back_height_m, 8 * l0, 1e-12);
+  EXPECT_NEAR(front.front_m, 8 * l0, 1e-12);
+  EXPECT_EQ(front.stray_particles, 1);
+  Particles<2> away;  // nothing within one spacing of the wall: no height there
+  away.add({Vec<2>(0.3, 0.005)});
+  EXPECT_EQ(main_body_front(away, l0).back_height_m, 0.0);
+}
+
 TEST(DamBreakFront, FollowsATouchingTongue) {
   const double l0 = 0.01;
   Particles<3> p;
@@ -180,7 +197,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadDamBreak{"taller_than_tank", "dam_break.column_height=0.35", "dam_break.column_height"},
         BadDamBreak{"too_few_spacings", "dam_break.column_width=0.015", "dam_break.column_width"},
         BadDamBreak{"not_whole_spacings", "dam_break.tank_length=0.6012", "dam_break.tank_length"},
-        BadDamBreak{"unknown_key", "dam_break.width=0.1", "dam_break.width"}),
+        BadDamBreak{"unknown_key", "dam_break.width=0.1", "dam_break.width"},
+        BadDamBreak{"no_stop_reference_time", "dam_break.stop_reference_time=0",
+                    "dam_break.stop_reference_time"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

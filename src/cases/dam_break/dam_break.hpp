@@ -2,6 +2,7 @@
 // Geometry `dam_break`: a fluid column against the left wall of an open tank, released at t = 0
 // (Martin & Moyce 1952; docs/dam_break.md).
 
+#include "analysis/stop_rule.hpp"
 #include "cases/column/column.hpp"
 
 namespace freshflow {
@@ -12,6 +13,7 @@ struct DamBreakParams {
   double tank_length = 0.5;    ///< m, inner length of the tank (x)
   double tank_height = 0.3;    ///< m, inner height of the tank, to the top of its walls
   double depth = 0.1;          ///< m, inner depth of tank and column (z in 3D; ignored in 2D)
+  double stop_reference_time = kStopReferenceTime;  ///< dt_ref of the stop threshold, s
 };
 
 /// The column fills [0, column_width] x [0, column_height] (x [0, depth]) on the particle

@@ -1,4 +1,4 @@
-// Geometry `dam_break`: its `dam_break.*` keys, builder and front probe behind Geometry.
+// Geometry `dam_break`: its `dam_break.*` keys, builder and probe behind Geometry.
 
 #include <fmt/format.h>
 
@@ -21,7 +21,9 @@ class DamBreak final : public DimensionalGeometry<DamBreak> {
   BuiltGeometry<D> build_in(const CaseContext& c) const {
     BuiltGeometry<D> built;
     built.particles = build_dam_break<D>(p_, c.run.spacing, c.wall_layers);
-    built.probes.push_back(make_dam_break_probe<D>(p_));
+    const DamBreakMaterial material{c.material.density, plastic_viscosity(c.material.rheology),
+                                    unloaded_yield_stress(c.material.rheology), c.run.gravity};
+    built.probes.push_back(make_dam_break_probe<D>(p_, material, c.run.spacing));
     return built;
   }
 
@@ -44,6 +46,7 @@ std::unique_ptr<const Geometry> read_dam_break(io::CaseReader& r, const CaseCont
     p.depth = r.real("dam_break.depth", p.column_width, io::Limits::positive(), "m");
   else
     r.ignore("dam_break.depth");
+  p.stop_reference_time = read_stop_reference_time(r, "dam_break.stop_reference_time");
   if (p.column_width >= p.tank_length - 0.5 * l0)
     throw InputError(
         "dam_break.column_width",

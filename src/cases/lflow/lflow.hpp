@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "analysis/probe.hpp"
+#include "analysis/stop_rule.hpp"
 #include "solvers/case_particles.hpp"
 
 namespace freshflow {
@@ -29,7 +30,7 @@ struct LFlowParams {
   double horizontal_room_length = 0.6;   ///< m from the gate face to the end wall
   double horizontal_room_height = 0.08;  ///< m, floor to ceiling
   double wall_height_above_fill = 0.1;   ///< m of vertical-room wall modelled above the fill
-  double stop_reference_time = 1e-3;     ///< dt_ref of the stop threshold, s (docs/lflow.md)
+  double stop_reference_time = kStopReferenceTime;  ///< dt_ref of the stop threshold, s
 
   /// x of the gate face, where the flow distance is measured from.
   double gate_x() const { return vertical_room_length; }
@@ -44,14 +45,15 @@ template <int D>
 CaseParticles<D> build_lflow(const LFlowParams& p, double spacing, int layers);
 
 /// The L-flow's measurements (docs/lflow.md, "What is measured"): the flow distance from the gate
-/// face to the main body's front over time, `final_flow_distance_m`, `stop_time_s` (the first
-/// time after 0.5 s from which the largest fluid speed stays below
+/// face to the main body's front over time, `final_flow_distance_m`, `stop_time_s` (the stop
+/// rule of analysis/stop_rule.hpp with dt_ref = stop_reference_time: the first time after 0.5 s
+/// from which the 95th percentile of the fluid speeds, `speed_p95_m_s`, stays below
 /// stop_reference_time * yield_stress / (density * spacing) for 0.5 s; the run ends there), and
 /// `bottom_pressure_pa`, the mean pressure of the fluid particles of the lowest row within one
 /// spacing of the vertical room's centre line, over time. `yield_stress` is the law's unloaded
 /// yield stress (Bingham's tau_b; VGM's C_w1); 0 never stops.
 template <int D>
 std::unique_ptr<Probe<D>> make_lflow_probe(const LFlowParams& p, double yield_stress,
-                                           double density);
+                                           double density, double spacing);
 
 }  // namespace freshflow

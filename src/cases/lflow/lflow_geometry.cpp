@@ -22,8 +22,8 @@ class LFlow final : public DimensionalGeometry<LFlow> {
   BuiltGeometry<D> build_in(const CaseContext& c) const {
     BuiltGeometry<D> built;
     built.particles = build_lflow<D>(p_, c.run.spacing, c.wall_layers);
-    built.probes.push_back(
-        make_lflow_probe<D>(p_, unloaded_yield_stress(c.material.rheology), c.material.density));
+    built.probes.push_back(make_lflow_probe<D>(p_, unloaded_yield_stress(c.material.rheology),
+                                               c.material.density, c.run.spacing));
     return built;
   }
 
@@ -47,8 +47,7 @@ std::unique_ptr<const Geometry> read_lflow(io::CaseReader& r, const CaseContext&
       read_span(r, "lflow.horizontal_room_height", l0, p.horizontal_room_height);
   p.wall_height_above_fill =
       r.real("lflow.wall_height_above_fill", p.wall_height_above_fill, Limits::non_negative(), "m");
-  p.stop_reference_time =
-      r.real("lflow.stop_reference_time", p.stop_reference_time, Limits::positive(), "s");
+  p.stop_reference_time = read_stop_reference_time(r, "lflow.stop_reference_time");
   if (p.fill_height > p.vertical_room_height)
     throw InputError("lflow.fill_height",
                      fmt::format("{:g} m does not fit in the vertical room ({:g} m high)",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/stop_rule.hpp"
 #include "cases/dam_break/dam_break_probe.hpp"
 #include "cases/lflow/lflow.hpp"
 
@@ -12,9 +13,6 @@ namespace freshflow {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-/// The stop is looked for after 0.5 s and must last 0.5 s (docs/lflow.md, "What is measured").
-constexpr double kStopSearchStart = 0.5;
-constexpr double kStopHold = 0.5;
 /// Fig. 3.23's window: the bottom pressure's scatter over the first second.
 constexpr double kPressureWindow = 1.0;
 
@@ -38,34 +36,29 @@ double detrended_std(const std::vector<double>& t, const std::vector<double>& y)
 template <int D>
 class LFlowProbe final : public Probe<D> {
  public:
-  LFlowProbe(const LFlowParams& p, double yield_stress, double density)
-      : params_(p), yield_stress_(yield_stress), density_(density) {}
+  LFlowProbe(const LFlowParams& p, double yield_stress, double density, double spacing)
+      : params_(p),
+        stop_(stop_speed_threshold(p.stop_reference_time, yield_stress, density, spacing)) {}
 
   void start(const StepView<D>& v) override { measure(v); }
 
   void after_step(const StepView<D>& v) override {
     measure(v);
-    if (!std::isnan(stop_time_)) return;
-    const double threshold = stop_threshold(v.spacing);
-    if (v.time >= kStopSearchStart && v.stats.max_speed < threshold) {
-      if (std::isnan(below_since_)) below_since_ = v.time;
-      if (v.time - below_since_ >= kStopHold - 1e-9 * kStopHold) stop_time_ = below_since_;
-    } else {
-      below_since_ = kNaN;
-    }
+    stop_.observe(v.time, speed_p95_);
   }
 
-  bool finished() const override { return !std::isnan(stop_time_); }
+  bool finished() const override { return stop_.stopped(); }
 
   std::vector<std::string> columns() const override {
-    return {"flow_distance_m", "bottom_pressure_pa"};  // the run writes max_speed_m_s
+    return {"flow_distance_m", "bottom_pressure_pa", "speed_p95_m_s"};
   }
-  std::vector<double> values() const override { return {distance_, bottom_pressure_}; }
+  std::vector<double> values() const override { return {distance_, bottom_pressure_, speed_p95_}; }
 
   void summarize(nlohmann::json& s) const override {
     s["final_flow_distance_m"] = distance_;
-    s["stop_time_s"] = std::isnan(stop_time_) ? nlohmann::json() : nlohmann::json(stop_time_);
-    s["stop_speed_threshold_m_s"] = stop_threshold(spacing_);
+    s["stop_time_s"] = stop_.stopped() ? nlohmann::json(stop_.stop_time()) : nlohmann::json();
+    s["stop_speed_threshold_m_s"] = stop_.threshold();
+    s["speed_p95_m_s"] = speed_p95_;
     s["reached_end"] = reached_end_;
     s["bottom_pressure_detrended_std_pa"] = detrended_std(window_t_, window_p_);
     s["fill_height_m"] = params_.fill_height;
@@ -73,11 +66,12 @@ class LFlowProbe final : public Probe<D> {
 
   std::vector<std::string> warnings() const override {
     std::vector<std::string> out;
-    if (finished_run_ && std::isnan(stop_time_))
+    if (finished_run_ && !stop_.stopped())
       out.push_back(fmt::format(
-          "lflow: the flow had not stopped by run.end_time (largest speed {:.3g} m/s, stop "
-          "threshold {:.3g} m/s): final_flow_distance_m is where the front was, not a run-out",
-          speed_, stop_threshold(spacing_)));
+          "lflow: the flow had not stopped by run.end_time (95th-percentile speed {:.3g} m/s, "
+          "stop threshold {:.3g} m/s): final_flow_distance_m is where the front was, not a "
+          "run-out",
+          speed_p95_, stop_.threshold()));
     if (reached_end_)
       out.push_back(
           "lflow: the mortar reached the end of the horizontal room: its run-out is "
@@ -86,27 +80,24 @@ class LFlowProbe final : public Probe<D> {
   }
 
   void save(io::ByteWriter& out) const override {
-    out.put(distance_), out.put(speed_), out.put(bottom_pressure_), out.put(below_since_);
-    out.put(stop_time_), out.put(spacing_), out.put(reached_end_), out.put(finished_run_);
+    out.put(distance_), out.put(speed_p95_), out.put(bottom_pressure_);
+    out.put(reached_end_), out.put(finished_run_);
     out.put(window_t_), out.put(window_p_);
+    stop_.save(out);
   }
   void restore(io::ByteReader& in) override {
-    in.get(distance_), in.get(speed_), in.get(bottom_pressure_), in.get(below_since_);
-    in.get(stop_time_), in.get(spacing_), in.get(reached_end_), in.get(finished_run_);
+    in.get(distance_), in.get(speed_p95_), in.get(bottom_pressure_);
+    in.get(reached_end_), in.get(finished_run_);
     in.get(window_t_), in.get(window_p_);
+    stop_.restore(in);
   }
 
  private:
-  double stop_threshold(double spacing) const {
-    return params_.stop_reference_time * yield_stress_ / (density_ * spacing);
-  }
-
   void measure(const StepView<D>& v) {
-    spacing_ = v.spacing;
     const double front = main_body_front(v.particles, v.spacing).front_m;
     distance_ = std::clamp(front - params_.gate_x(), 0.0, params_.horizontal_room_length);
     reached_end_ = reached_end_ || distance_ >= params_.horizontal_room_length - 0.5 * v.spacing;
-    speed_ = v.stats.max_speed;
+    speed_p95_ = fluid_speed_quantile(v.particles, StopRule::kQuantile);
     bottom_pressure_ = centre_bottom_pressure(v);
     if (v.time <= kPressureWindow + 1e-9 && !std::isnan(bottom_pressure_))
       window_t_.push_back(v.time), window_p_.push_back(bottom_pressure_);
@@ -129,9 +120,8 @@ class LFlowProbe final : public Probe<D> {
   }
 
   LFlowParams params_;
-  double yield_stress_, density_;
-  double distance_ = 0.0, speed_ = 0.0, bottom_pressure_ = kNaN;
-  double below_since_ = kNaN, stop_time_ = kNaN, spacing_ = 0.0;
+  StopRule stop_;
+  double distance_ = 0.0, speed_p95_ = 0.0, bottom_pressure_ = kNaN;
   bool reached_end_ = false, finished_run_ = false;
   std::vector<double> window_t_, window_p_;
 };
@@ -140,11 +130,11 @@ class LFlowProbe final : public Probe<D> {
 
 template <int D>
 std::unique_ptr<Probe<D>> make_lflow_probe(const LFlowParams& p, double yield_stress,
-                                           double density) {
-  return std::make_unique<LFlowProbe<D>>(p, yield_stress, density);
+                                           double density, double spacing) {
+  return std::make_unique<LFlowProbe<D>>(p, yield_stress, density, spacing);
 }
 
-template std::unique_ptr<Probe<2>> make_lflow_probe(const LFlowParams&, double, double);
-template std::unique_ptr<Probe<3>> make_lflow_probe(const LFlowParams&, double, double);
+template std::unique_ptr<Probe<2>> make_lflow_probe(const LFlowParams&, double, double, double);
+template std::unique_ptr<Probe<3>> make_lflow_probe(const LFlowParams&, double, double, double);
 
 }  // namespace freshflow
