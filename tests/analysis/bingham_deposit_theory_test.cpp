@@ -54,7 +54,7 @@ TEST(BinghamDepositTheory, ChannelDepositSolvesItsOde) {
     const double k1 = dx_dh(h), k2 = dx_dh(h + 0.5 * dh), k3 = k2,
                  k4 = h + dh > 0 ? dx_dh(h + dh) : 0.0;  // dx/dh -> 0 at the front
     const double step = dh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-    held += -(h + 0.5 * dh) * step;  // int h dx, midpoint in h
+    held += (h + 0.5 * dh) * step;  // int h dx (dx > 0 towards the front), midpoint in h
     x += step;
   }
   EXPECT_NEAR(x, d.runout_m, 1e-9);

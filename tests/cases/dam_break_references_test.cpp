@@ -34,8 +34,8 @@ TEST(GravityCurrent, ReportsHuppertsFrontBesideTheMeasuredOne) {
   // The first second: the column (0.2 x 0.1 m) is still collapsing, far from the similarity
   // regime, so only the plumbing is checked: the theory column is Huppert's x_N of the case's
   // A, nu and g at each time, the summary's is its value at the end time, and the aspect ratio
-  // is the back height over the front. The physical bound: the collapse spreads the column
-  // (front out, back down) and leaves no particle behind.
+  // is the mean height A / front over the front. The physical bound: the collapse spreads the
+  // column (front out, back down) and leaves no particle behind.
   ScratchDir scratch("gravity_current_short");
   const auto s =
       run_case("cases/verification/gravity_current.toml", "--set run.end_time=1", scratch);
@@ -48,8 +48,9 @@ TEST(GravityCurrent, ReportsHuppertsFrontBesideTheMeasuredOne) {
   for (const auto& [t, x] : testing::read_series(csv, "theory_front_position_m"))
     EXPECT_NEAR(x, huppert_current_2d(area, nu, kG, t).front_m, 1e-9) << "t = " << t;
   EXPECT_NEAR(s["aspect_ratio"].get<double>(),
-              s["back_height_m"].get<double>() / s["front_position_m"].get<double>(), 1e-12);
-  EXPECT_NEAR(testing::read_series(csv, "aspect_ratio").front().second, 0.5, 1e-12);
+              area / std::pow(s["front_position_m"].get<double>(), 2), 1e-12);
+  // After the first step the column is still H / W = 0.5 (within its first creep).
+  EXPECT_NEAR(testing::read_series(csv, "aspect_ratio").front().second, 0.5, 1e-3);
   EXPECT_GT(s["front_position_m"].get<double>(), 0.2 + kSpacing);
   EXPECT_LT(s["back_height_m"].get<double>(), 0.1 - kSpacing);
   EXPECT_TRUE(s["stop_time_s"].is_null());  // no yield stress: no stop

@@ -14,7 +14,7 @@ namespace {
 
 nlohmann::json run_case(const std::string& file, const testing::ScratchDir& scratch) {
   const auto result = testing::run_freshflow(
-      "run " + testing::source_path(file) + " --out " + (scratch / "run").string() + " --threads 2",
+      "run " + testing::source_path(file) + " --out " + (scratch / "run").string() + " --threads 1",
       scratch);
   EXPECT_EQ(result.code, 0) << result.err;
   return testing::read_json(scratch / "run" / "summary.json");
@@ -22,7 +22,7 @@ nlohmann::json run_case(const std::string& file, const testing::ScratchDir& scra
 
 TEST(FloorFlowsSlow, ViscousCurrentFollowsHuppertOnceLongAndThin) {
   // Huppert's similarity solution holds for a long, thin current: at the two latest output
-  // times (every run.output_interval = 1 s) where the aspect ratio (back height over front) is
+  // times (every run.output_interval = 1 s) where the aspect ratio (mean height over length) is
   // below 0.15, the front must be within 5 % of x_N.
   testing::ScratchDir scratch("gravity_current");
   const auto s = run_case("cases/verification/gravity_current.toml", scratch);

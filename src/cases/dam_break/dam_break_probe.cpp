@@ -131,8 +131,11 @@ class DamBreakProbe final : public Probe<D> {
   bool has_yield_stress() const { return material_.yield_stress > 0.0; }
   /// The column's area per unit width: the current's or the deposit's A.
   double area() const { return params_.column_width * params_.column_height; }
+  /// The current's mean height over its length, (A / x_front) / x_front: its thinness as
+  /// Huppert's lubrication theory asks it, read from the front alone (the height at the back
+  /// wall is raised by the fluid the no-slip wall holds, docs/dam_break.md).
   double aspect_ratio() const {
-    return front_.front_m > 0.0 ? front_.back_height_m / front_.front_m : 0.0;
+    return front_.front_m > 0.0 ? area() / (front_.front_m * front_.front_m) : 0.0;
   }
   ViscousCurrent current() const {
     return huppert_current_2d(area(), material_.plastic_viscosity / material_.density,
