@@ -44,9 +44,9 @@ struct DamBreakMaterial {
 };
 
 /// Timeseries columns `front_position_m`, `stray_fluid_particles`, `back_height_m`,
-/// `aspect_ratio` (the mean height A / front over the front), `speed_p95_m_s` and, without a yield stress,
-/// `theory_front_position_m` (Huppert's x_N at that time). Summary: the same at the end, with
-/// `front_position_over_column_width` (Martin & Moyce's Z = z/a), `stop_time_s` (null if the
+/// `aspect_ratio` (the mean height A / front over the front), `speed_p95_m_s` and, without a yield
+/// stress, `theory_front_position_m` (Huppert's x_N at that time). Summary: the same at the end,
+/// with `front_position_over_column_width` (Martin & Moyce's Z = z/a), `stop_time_s` (null if the
 /// flow has not stopped; the run goes on to its end time), `stop_speed_threshold_m_s`,
 /// `reached_end` (the front at the tank's end wall), and under `theory` Huppert's
 /// `front_position_m` and `back_height_m` at the end time (no yield stress) or the Bingham
