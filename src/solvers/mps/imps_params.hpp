@@ -56,7 +56,7 @@ struct ImpsParams {
   /// rigid update the fluid at a body's surface is compressed or stretched again; each further
   /// projection solves for the pressure that removes that and updates the bodies again,
   /// alternating towards the motion that is both incompressible and rigid (docs/dpmp.md).
-  int rigid_projections = 4;
+  int rigid_projections = 2;
 };
 
 }  // namespace freshflow
