@@ -44,7 +44,6 @@ AggregateParams read_aggregate_params(io::CaseReader& reader, double spacing) {
   p.max_packing_fraction = reader.real("aggregate.max_packing_fraction", p.max_packing_fraction,
                                        Limits{0.0, 1.0, true, true}, "");
   p.min_gap_m = reader.real("aggregate.min_gap_m", p.min_gap_m, Limits::non_negative(), "m");
-  p.seed = static_cast<std::uint64_t>(reader.integer("aggregate.seed", 1, 0, LONG_MAX));
   check_aggregate_params(p, spacing);
   return p;
 }

@@ -27,7 +27,7 @@ struct AggregateParams {
   double volume_fraction = 0.0;  ///< CA volume / fill volume (lattice points: members / points)
   double max_packing_fraction = 0.592;  ///< phi_m (thesis Section 4.4.1)
   double min_gap_m = 0.0;               ///< clearance between hulls
-  std::uint64_t seed = 1;               ///< of the placement (pack_aggregate)
+  std::uint64_t seed = 1;               ///< of the placement (pack_aggregate): `run.seed`
 };
 
 /// Reads aggregate.* and checks them (check_aggregate_params); `spacing` is run.spacing.

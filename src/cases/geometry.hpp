@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aggregate/aggregate_params.hpp"
 #include "analysis/probe.hpp"
 #include "core/run_params.hpp"
 #include "models/material.hpp"
@@ -21,8 +22,11 @@ namespace freshflow {
 /// The rest of the case, as a geometry's reader and builder may need it.
 struct CaseContext {
   RunParams run;
-  Material material;                 ///< phase 0: the fluid or mortar
+  Material material;                  ///< phase 0: the fluid or mortar
   std::optional<Material> aggregate;  ///< phase 1: the coarse aggregate, when the case has one
+  /// The generator's settings when the case fills its fluid with aggregate
+  /// (`aggregate.volume_fraction` given; cases/aggregate_fill.hpp).
+  std::optional<aggregate::AggregateParams> aggregate_fill;
   WallSlip wall;
   double number_density_radius = 2.1;  ///< spacings: the gradient stencil of stress probes
   int wall_layers = 3;                 ///< wall layers the method needs (set by the driver)

@@ -9,7 +9,8 @@ namespace freshflow::config {
 
 using io::Limits;
 
-std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Material& mortar) {
+std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Material& mortar,
+                                                   const RunParams& run) {
   if (!r.has("aggregate")) return std::nullopt;
   AggregatePhase out;
   out.material.density = r.real("aggregate.density", Limits::positive(), "kg/m3");
@@ -65,6 +66,11 @@ std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& r, const Mate
     out.material.rheology = law;
   } else {
     out.material.rheology = Newtonian{{mu}};
+  }
+  if (r.has("aggregate.volume_fraction")) {
+    out.fill = aggregate::read_aggregate_params(r, run.spacing);
+    out.fill->seed = static_cast<std::uint64_t>(run.seed);
+    out.warnings = aggregate::aggregate_warnings(*out.fill, run.spacing);
   }
   out.description =
       fmt::format("aggregate: density {:g} kg/m3; CA system ({}) {}", out.material.density,

@@ -15,7 +15,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "aggregate/aggregate_params.hpp"
+#include "core/run_params.hpp"
 #include "io/case_reader.hpp"
 #include "models/material.hpp"
 
@@ -24,10 +27,16 @@ namespace freshflow::config {
 struct AggregatePhase {
   Material material;        ///< phase 1: the aggregate's density and the CA system's law
   std::string description;  ///< for the log: the constants and where they came from
+  /// The generator's grading, shapes and target (docs/aggregate.md), when the case gives
+  /// `aggregate.volume_fraction`: a geometry that places aggregate fills its fluid with it,
+  /// seeded by `run.seed`.
+  std::optional<aggregate::AggregateParams> fill;
+  std::vector<std::string> warnings;  ///< a grading valid but coarse for the lattice
 };
 
 /// Reads `aggregate.*` when the case has an `[aggregate]` table (else nothing); throws
 /// InputError naming the key.
-std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& reader, const Material& mortar);
+std::optional<AggregatePhase> read_aggregate_phase(io::CaseReader& reader, const Material& mortar,
+                                                   const RunParams& run);
 
 }  // namespace freshflow::config

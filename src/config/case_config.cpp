@@ -120,8 +120,10 @@ Material read_material(CaseReader& r) {
 }  // namespace
 
 CaseContext context(const CaseConfig& c) {
-  CaseContext context{c.run, c.material, std::nullopt, c.wall, c.mps.number_density_radius};
+  CaseContext context{c.run,        c.material, std::nullopt,
+                      std::nullopt, c.wall,     c.mps.number_density_radius};
   if (c.aggregate) context.aggregate = c.aggregate->material;
+  if (c.aggregate && c.aggregate->fill) context.aggregate_fill = *c.aggregate->fill;
   if (c.run.method == "wcsph")
     context.wall_layers = 1;
   else
@@ -134,7 +136,7 @@ CaseConfig read_case(CaseReader& reader) {
   CaseConfig c;
   c.run = read_run(reader);
   c.material = read_material(reader);
-  c.aggregate = read_aggregate_phase(reader, c.material);
+  c.aggregate = read_aggregate_phase(reader, c.material, c.run);
   c.wall = read_wall_slip(reader);
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);
@@ -164,6 +166,8 @@ CaseConfig read_case(CaseReader& reader) {
   c.pressure_solver = read_solver(reader, "solver.pressure", "bicgstab");
   c.geometry = read_geometry(reader, context(c), c.geometry_kind);
   c.warnings = reader.finish();
+  if (c.aggregate)
+    c.warnings.insert(c.warnings.end(), c.aggregate->warnings.begin(), c.aggregate->warnings.end());
   if (c.aggregate && !c.geometry->places_aggregate())
     c.warnings.push_back(fmt::format(
         "aggregate: the geometry \"{}\" places no coarse aggregate; its constants are unused",

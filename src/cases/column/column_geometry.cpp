@@ -1,5 +1,6 @@
 // Geometry `column`: its `column.*` keys, builder and probe (column.hpp) behind Geometry.
 
+#include "cases/aggregate_fill.hpp"
 #include "cases/column/column.hpp"
 #include "cases/registry.hpp"
 #include "cases/spans.hpp"
@@ -13,12 +14,17 @@ class Column final : public DimensionalGeometry<Column> {
 
   /// L of (3.31): the fluid's height H.
   double characteristic_length() const override { return p_.height; }
+  /// A column of concrete: the mortar filled with aggregate when the case asks for it.
+  bool places_aggregate() const override { return true; }
 
   template <int D>
   BuiltGeometry<D> build_in(const CaseContext& c) const {
     BuiltGeometry<D> built;
     built.particles = build_column<D>(p_, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_column_probe<D>(p_, c.material.density, c.run.gravity));
+    if (c.aggregate_fill)
+      built.probes.push_back(fill_with_aggregate<D>(built.particles, *c.aggregate_fill,
+                                                    c.aggregate->density, c.run.spacing));
     return built;
   }
 

@@ -40,6 +40,10 @@ std::unique_ptr<const Geometry> read_settling(io::CaseReader& r, const CaseConte
     throw InputError("aggregate.density",
                      "the settling geometry needs the aggregate: add an [aggregate] table with "
                      "its density (kg/m3)");
+  if (c.aggregate_fill)
+    throw InputError("aggregate.volume_fraction",
+                     "the settling geometry places its one aggregate from settling.*: a fill "
+                     "of the mortar with aggregate is not for it");
   SettlingParams p;
   p.aggregate_diameter = r.real("settling.aggregate_diameter", Limits::positive(), "m");
   r.choice("settling.aggregate_shape", "round", {"round"});
