@@ -25,7 +25,7 @@ struct CaseConfig {
   RunParams run;
   Material material;  ///< `material.*`: the fluid, or the mortar of a concrete of two phases
   std::optional<AggregatePhase> aggregate;  ///< `aggregate.*`: the coarse aggregate (DPMP)
-  WallSlip wall;  ///< `wall.*`: the slip law of the fixed walls
+  WallSlip wall;                            ///< `wall.*`: the slip law of the fixed walls
   ImpsParams mps;
   SphParams sph;
   linalg::SparseSolverParams viscosity_solver;

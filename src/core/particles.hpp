@@ -58,9 +58,9 @@ struct Particles {
   /// A rigid member's place in its body's reference frame, s_i = R(q)^T (r_i - r_g); zero for
   /// particles of no body. The rigid update places members at r_g + R(q) s_i exactly.
   std::vector<Vec<D>> body_offset;
-  std::vector<double> shearing_time;   ///< s in shear failure so far (VGM's t - t_f, (3.18))
-  std::vector<double> shear_rate;  ///< 1/s, (3.16), as the solver's last viscosity update saw it
-  std::vector<double> viscosity;   ///< Pa s, the law's effective viscosity at that shear rate
+  std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
+  std::vector<double> shear_rate;     ///< 1/s, (3.16), as the solver's last viscosity update saw it
+  std::vector<double> viscosity;      ///< Pa s, the law's effective viscosity at that shear rate
   /// The rigid bodies, indexed by `body`; not a per-particle array.
   std::vector<RigidBody> bodies;
 

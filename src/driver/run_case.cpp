@@ -113,8 +113,8 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
   if (config.aggregate) {
     std::size_t members = 0;
     for (auto b : p.body) members += (b >= 0);
-    out.log(fmt::format("{} | {} clusters of {} elementary particles", config.aggregate->description,
-                        p.bodies.size(), members));
+    out.log(fmt::format("{} | {} clusters of {} elementary particles",
+                        config.aggregate->description, p.bodies.size(), members));
   }
 
   const RunSchedule schedule(config.run, solver.adaptive());

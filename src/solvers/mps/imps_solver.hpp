@@ -103,9 +103,9 @@ class ImpsSolver : private SolverCore<D> {
   void add_viscosity_gradient_term();                          // mps.viscous_stress = "symmetric"
   void solve_viscosity();                                      // stage 3
   void apply_body_forces();                                    // stage 4
-  void apply_last_pressure();   // mps.pressure_predictor: before stage 3
-  void remove_last_pressure();  // and after it
-  void predict_positions();     // stage 5
+  void apply_last_pressure();        // mps.pressure_predictor: before stage 3
+  void remove_last_pressure();       // and after it
+  void predict_positions();          // stage 5
   void measure_predicted_density();  // n* and the free-surface flags at r*
   /// Stage 6; `correction`: a further projection's pressure, solved from the density error
   /// left where the particles stand, without the dummy walls' hydrostatic offsets and not

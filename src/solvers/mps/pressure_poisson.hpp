@@ -51,8 +51,8 @@ struct PressureProblem {
 template <int D>
 class PressurePoisson {
  public:
-  /// Which particles carry a pressure unknown: fluid (aggregate members too) and first-layer walls that
-  /// are not on the free surface.
+  /// Which particles carry a pressure unknown: fluid (aggregate members too) and first-layer walls
+  /// that are not on the free surface.
   static bool is_unknown(const Particles<D>& p, std::size_t i);
   /// Which particles have a row: the same without the free-surface test. A free-surface
   /// particle's row is its own, P = 0, so that the system's size stays the same from step to
