@@ -137,6 +137,11 @@ CaseConfig read_case(CaseReader& reader) {
   c.run = read_run(reader);
   c.material = read_material(reader);
   c.aggregate = read_aggregate_phase(reader, c.material, c.run);
+  if (c.aggregate && c.run.method == "wcsph")
+    throw InputError("run.method",
+                     "the two-phase model (an [aggregate] table) runs under I-MPS only: under "
+                     "WCSPH the equation of state of two rest densities pushed a settling "
+                     "aggregate upwards (docs/dpmp.md); use run.method = \"imps\"");
   c.wall = read_wall_slip(reader);
   c.mps = read_mps(reader);
   c.sph = read_sph(reader);

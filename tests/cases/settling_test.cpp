@@ -82,7 +82,8 @@ TEST(SettlingInput, AnAggregateThatDoesNotFitIsRefusedNamingTheKey) {
   for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
            {"settling.aggregate_diameter=0.1", "settling.aggregate_diameter"},
            {"settling.release_height=0.095", "settling.release_height"},
-           {"aggregate.density=2000", "aggregate.density"}}) {
+           {"aggregate.density=2000", "aggregate.density"},
+           {"run.method=wcsph", "run.method"}}) {
     const auto result = testing::run_freshflow(base + set, scratch);
     EXPECT_EQ(result.code, 2) << set;
     EXPECT_NE(result.err.find(key), std::string::npos) << result.err;

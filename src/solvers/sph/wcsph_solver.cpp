@@ -10,7 +10,6 @@
 #include "core/parallel.hpp"
 #include "models/rheology/shearing_clock.hpp"
 #include "solvers/particle_fields.hpp"
-#include "solvers/rigid_clusters.hpp"
 #include "solvers/sph/time_step.hpp"
 #include "solvers/sph/wcsph_particles.hpp"
 
@@ -221,8 +220,6 @@ void WcsphSolver<D>::build_stages() {
     step_end_ = clipped_.lands ? until_ : time_ + clipped_.dt;
   });
   stages_.add("advance", [this] { advance(clipped_.dt); });
-  if (!particles_.bodies.empty())  // the aggregate clusters' rigid motion (rigid_clusters.hpp)
-    stages_.add("rigid_bodies", [this] { move_rigid_bodies(particles_, clipped_.dt); });
   stages_.add("check", [this] {
     update_pressure();
     update_wall_pressure();
