@@ -52,21 +52,15 @@ std::vector<std::vector<std::size_t>> body_members(const Particles<D>& particles
 template <int D>
 void attach_bodies(Particles<D>& particles, double member_mass) {
   const auto members = body_members(particles);
-  particles.bodies.assign(members.size(), RigidBody{});
+  const std::vector<double> mass(particles.size(), member_mass);  // read for members only
+  particles.bodies.clear();
   for (std::size_t b = 0; b < members.size(); ++b) {
     if (members[b].empty()) throw std::invalid_argument("a rigid body id without members");
-    RigidBody body;
-    body.mass = member_mass * static_cast<double>(members[b].size());
-    for (auto i : members[b]) body.centre += as_3d<D>(particles.position[i]);
-    body.centre /= static_cast<double>(members[b].size());
-    std::vector<Eigen::Vector3d> arms;
-    for (auto i : members[b]) {
-      arms.push_back(as_3d<D>(particles.position[i]) - body.centre);
-      particles.body_offset[i] = from_3d<D>(arms.back());
-      body.velocity += as_3d<D>(particles.velocity[i]) / static_cast<double>(members[b].size());
-    }
-    body.inertia = inertia_of(arms, member_mass);
-    particles.bodies[b] = body;
+    particles.bodies.push_back(measure_body<D>(static_cast<std::int32_t>(b), particles.position,
+                                               particles.velocity, particles.body, mass));
+    for (auto i : members[b])
+      particles.body_offset[i] =
+          from_3d<D>(as_3d<D>(particles.position[i]) - particles.bodies.back().centre);
   }
 }
 

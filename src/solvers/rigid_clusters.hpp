@@ -26,10 +26,11 @@
 
 namespace freshflow {
 
-/// Fills the rigid-body table from the members where they stand (Particles::body): each body's
-/// mass (its members' count times `member_mass`), centre, inertia, mean velocity, the identity
-/// orientation, and every member's body-frame offset s_i = r_i - r_g. A geometry calls it once,
-/// after placing the members; throws std::invalid_argument for a body id without members.
+/// Fills the rigid-body table from the members where they stand (Particles::body), each member
+/// of mass `member_mass`: each body as measure_body (core/rigid_body.hpp) finds it, with the
+/// identity orientation, and every member's body-frame offset s_i = r_i - r_g. A geometry
+/// calls it once, after placing the members; throws std::invalid_argument for a body id
+/// without members.
 template <int D>
 void attach_bodies(Particles<D>& particles, double member_mass);
 
