@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "aggregate/packing.hpp"
+#include "cases/segregation_velocity.hpp"
 #include "solvers/rigid_clusters.hpp"
 
 namespace freshflow {
@@ -15,14 +16,30 @@ namespace {
 template <int D>
 class AggregateProbe final : public Probe<D> {
  public:
-  AggregateProbe(const aggregate::Packing<D>& packing, double bottom, double top)
-      : packing_(packing), bottom_(bottom), top_(top) {}
+  AggregateProbe(const aggregate::Packing<D>& packing, double bottom, double top, double spacing)
+      : packing_(packing), bottom_(bottom), top_(top), spacing_(spacing) {
+    for (const auto& c : packing_.clusters) body_class_.push_back(c.size_class);
+    segregation_.assign(packing_.classes.size(), Vec<D>::Zero());
+  }
 
   void start(const StepView<D>& view) override { measure(view); }
   void after_step(const StepView<D>& view) override { measure(view); }
 
-  std::vector<std::string> columns() const override { return {"sd_bottom", "sd_middle", "sd_top"}; }
-  std::vector<double> values() const override { return {sd_[0], sd_[1], sd_[2]}; }
+  /// SD of the thirds; per size class k (from 1) the segregation velocity's horizontal (x) and
+  /// vertical components (upward and rightward positive, as the thesis's Fig. 4.26).
+  std::vector<std::string> columns() const override {
+    std::vector<std::string> out{"sd_bottom", "sd_middle", "sd_top"};
+    for (std::size_t k = 1; k <= segregation_.size(); ++k) {
+      out.push_back("segregation_velocity_x_class" + std::to_string(k) + "_m_s");
+      out.push_back("segregation_velocity_vertical_class" + std::to_string(k) + "_m_s");
+    }
+    return out;
+  }
+  std::vector<double> values() const override {
+    std::vector<double> out{sd_[0], sd_[1], sd_[2]};
+    for (const auto& v : segregation_) out.push_back(v[0]), out.push_back(v[D - 1]);
+    return out;
+  }
 
   void summarize(nlohmann::json& s) const override {
     s["ca_count"] = packing_.clusters.size();
@@ -38,9 +55,11 @@ class AggregateProbe final : public Probe<D> {
 
   void save(io::ByteWriter& out) const override {
     for (double v : sd_) out.put(v);
+    out.put(segregation_);
   }
   void restore(io::ByteReader& in) override {
     for (double& v : sd_) in.get(v);
+    in.get(segregation_);
   }
 
  private:
@@ -61,11 +80,15 @@ class AggregateProbe final : public Probe<D> {
     for (int z = 0; z < 3; ++z)
       sd_[z] = all[z] > 0.0 && mean > 0.0 ? members[z] / all[z] / mean
                                           : std::numeric_limits<double>::quiet_NaN();
+    segregation_ =
+        segregation_velocity(p, body_class_, static_cast<int>(segregation_.size()), spacing_);
   }
 
   aggregate::Packing<D> packing_;
-  double bottom_, top_;
+  double bottom_, top_, spacing_;
+  std::vector<int> body_class_;  ///< each cluster's size class
   std::array<double, 3> sd_{};
+  std::vector<Vec<D>> segregation_;  ///< per size class (segregation_velocity.hpp)
 };
 
 }  // namespace
@@ -91,7 +114,7 @@ std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
       particles.body[fluid[k]] = packing.body[k];
     }
   attach_bodies(particles, aggregate_density * std::pow(spacing, D));
-  return std::make_unique<AggregateProbe<D>>(packing, bottom, top);
+  return std::make_unique<AggregateProbe<D>>(packing, bottom, top, spacing);
 }
 
 template std::unique_ptr<Probe<2>> fill_with_aggregate(CaseParticles<2>&,

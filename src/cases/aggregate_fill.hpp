@@ -5,7 +5,8 @@
 // the rigid-body table is filled from them (solvers/rigid_clusters.hpp). The probe it returns
 // reports the packing (ca_count, ca_volume_fraction_achieved, per class, ca_fineness_modulus)
 // and the segregation degree SD = phi_zone / phi_mean (4.21) of the bottom, middle and top
-// thirds of the fill's initial height over time (`sd_bottom`, `sd_middle`, `sd_top`).
+// thirds of the fill's initial height over time (`sd_bottom`, `sd_middle`, `sd_top`), and each
+// size class's segregation velocity over time (segregation_velocity.hpp).
 
 #include <memory>
 

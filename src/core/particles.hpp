@@ -61,6 +61,8 @@ struct Particles {
   std::vector<double> shearing_time;  ///< s in shear failure so far (VGM's t - t_f, (3.18))
   std::vector<double> shear_rate;     ///< 1/s, (3.16), as the solver's last viscosity update saw it
   std::vector<double> viscosity;      ///< Pa s, the law's effective viscosity at that shear rate
+  /// Pa s, the harmonic mean of the neighbours' viscosities (4.10), with aggregate only
+  std::vector<double> mean_viscosity;
   /// The rigid bodies, indexed by `body`; not a per-particle array.
   std::vector<RigidBody> bodies;
 
@@ -83,6 +85,7 @@ struct Particles {
     shearing_time.push_back(0.0);
     shear_rate.push_back(0.0);
     viscosity.push_back(0.0);
+    mean_viscosity.push_back(0.0);
   }
 
   std::size_t count(ParticleType t) const {
@@ -109,6 +112,7 @@ struct Particles {
     f(std::string_view{"shearing_time"}, shearing_time, FieldRole::Value);
     f(std::string_view{"shear_rate"}, shear_rate, FieldRole::Value);
     f(std::string_view{"viscosity"}, viscosity, FieldRole::Value);
+    f(std::string_view{"mean_viscosity"}, mean_viscosity, FieldRole::Value);
   }
 
   /// Puts particle order[k] at position k for every field; index fields follow their particles.

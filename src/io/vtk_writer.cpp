@@ -83,6 +83,7 @@ std::string vtu_document(const Particles<D>& p) {
   doc += data_array("Float64", "shearing_time", 1, p.shearing_time);
   doc += data_array("Float64", "shear_rate", 1, p.shear_rate);
   doc += data_array("Float64", "viscosity", 1, p.viscosity);
+  if (!p.bodies.empty()) doc += data_array("Float64", "mean_viscosity", 1, p.mean_viscosity);
   doc += "</PointData>\n<Points>\n";
   doc += data_array("Float64", "", 3, as_xyz<D>(p.position));
   doc += "</Points>\n<Cells>\n";

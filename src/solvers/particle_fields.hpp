@@ -71,4 +71,22 @@ void update_effective_viscosity(Particles<D>& particles, const std::vector<Mater
         materials[m].rheology);
 }
 
+/// The local harmonic-mean viscosity of thesis (4.10), mean_mu_i = N_i / sum_j 1/mu_j over the
+/// N_i fluid neighbours j != i in `neighbors` (the kernel's influence domain): where coarse
+/// aggregate gathers, its CA-system viscosity raises the mean (thesis Fig. 4.11). A fluid
+/// particle without fluid neighbours keeps its own viscosity.
+template <int D, class Neighbors>
+double harmonic_mean_viscosity(const Particles<D>& particles, std::size_t i,
+                               const Neighbors& neighbors) {
+  double inverse_sum = 0.0;
+  int count = 0;
+  for (auto j : neighbors) {
+    if (j == i || particles.type[j] != ParticleType::Fluid || !(particles.viscosity[j] > 0.0))
+      continue;
+    inverse_sum += 1.0 / particles.viscosity[j];
+    ++count;
+  }
+  return count > 0 ? count / inverse_sum : particles.viscosity[i];
+}
+
 }  // namespace freshflow

@@ -41,6 +41,16 @@ TEST(AggregateFill, TheColumnOfConcreteNo2HasItsGradingAndTable43Constants) {
   text << log.rdbuf();
   EXPECT_NE(text.str().find("plastic viscosity 1005.9 Pa s, yield stress 21.77"), std::string::npos)
       << text.str();
+  // The snapshots carry the local mean viscosity (4.10); the time series the segregation
+  // velocity of each of the three classes.
+  std::ifstream vtu(scratch / "run" / "vtk" / "particles_000000.vtu");
+  std::stringstream snapshot;
+  snapshot << vtu.rdbuf();
+  EXPECT_NE(snapshot.str().find("Name=\"mean_viscosity\""), std::string::npos);
+  std::ifstream csv(scratch / "run" / "timeseries.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("segregation_velocity_vertical_class3_m_s"), std::string::npos) << header;
   // The same seed gives the same packing; another seed another one.
   ScratchDir again("aggregate_fill_again");
   ASSERT_EQ(run_column(again, "").code, 0);

@@ -22,12 +22,7 @@ constexpr double kRho = 2354.0, kG = 9.81, kSpacing = 0.004;
 
 nlohmann::json run_case(const std::string& file, const std::string& extra,
                         const ScratchDir& scratch) {
-  const auto result =
-      testing::run_freshflow("run " + testing::source_path(file) + " --out " +
-                                 (scratch / "run").string() + " --threads 1 " + extra,
-                             scratch);
-  EXPECT_EQ(result.code, 0) << result.err;
-  return testing::read_json(scratch / "run" / "summary.json");
+  return testing::run_case_summary(file, extra, scratch);
 }
 
 TEST(GravityCurrent, ReportsHuppertsFrontBesideTheMeasuredOne) {

@@ -35,12 +35,7 @@ std::vector<std::pair<double, double>> martin_moyce(const std::string& series) {
 
 nlohmann::json run_case(const std::string& file, const std::string& extra,
                         const ScratchDir& scratch) {
-  const auto result =
-      testing::run_freshflow("run " + testing::source_path(file) + " --out " +
-                                 (scratch / "run").string() + " --threads 1 " + extra,
-                             scratch);
-  EXPECT_EQ(result.code, 0) << result.err;
-  return testing::read_json(scratch / "run" / "summary.json");
+  return testing::run_case_summary(file, extra, scratch);
 }
 
 TEST(DamBreakFront, IgnoresStrayParticlesAndWalls) {

@@ -18,12 +18,7 @@ using testing::ScratchDir;
 
 nlohmann::json run_wcsph(const std::string& file, const std::string& extra,
                          const ScratchDir& scratch) {
-  const auto result = testing::run_freshflow(
-      "run " + testing::source_path(file) + " --set run.method=wcsph --out " +
-          (scratch / "run").string() + " --threads 1 " + extra,
-      scratch);
-  EXPECT_EQ(result.code, 0) << result.err;
-  return testing::read_json(scratch / "run" / "summary.json");
+  return testing::run_case_summary(file, "--set run.method=wcsph " + extra, scratch);
 }
 
 TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {

@@ -1,6 +1,7 @@
 #pragma once
 // Running the built `freshflow` program from tests, as a user would, in a scratch directory.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -65,6 +66,17 @@ inline std::string source_path(const std::string& relative) {
 
 inline nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(slurp(p));
+}
+
+/// Runs the case file `file` (relative to the source tree) into SCRATCH/run on one thread with
+/// `extra` flags, expects it to exit 0, and returns its summary.json.
+inline nlohmann::json run_case_summary(const std::string& file, const std::string& extra,
+                                       const ScratchDir& scratch) {
+  const auto result = run_freshflow(
+      "run " + source_path(file) + " --out " + (scratch / "run").string() + " --threads 1 " + extra,
+      scratch);
+  EXPECT_EQ(result.code, 0) << result.err;
+  return read_json(scratch / "run" / "summary.json");
 }
 
 }  // namespace freshflow::testing

@@ -20,6 +20,12 @@ void ImpsSolver<D>::update_viscosity(const std::vector<Vec<D>>& velocity) {
         i, particles_.position, velocity, ops_, search_.near_neighbors(i), &friction_.decoupled()));
   });
   update_effective_viscosity(particles_, config_.materials, ViscosityScope::AllParticles);
+  if (!particles_.bodies.empty())  // the two-phase model's local mean (4.10), for the output
+    for_each_index(particles_.size(), [&](std::size_t i) {
+      if (particles_.type[i] == ParticleType::Fluid)
+        particles_.mean_viscosity[i] =
+            harmonic_mean_viscosity(particles_, i, search_.near_neighbors(i));
+    });
 }
 
 /// No-slip ghost velocities (after Adami, Hu & Adams 2012, extended linearly through the layers):
