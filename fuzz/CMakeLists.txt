@@ -20,7 +20,7 @@ set(FUZZ_COMPILE_FLAGS -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/ubsan_i
 # The case reader: `freshflow run`'s parse and validation, nothing that builds or runs a case.
 # It reads through the geometry and law registries, so it takes every layer up to config/
 # (each kind's folder also holds its builder and probes) but no solver, linear algebra or driver.
-set(FUZZ_SOURCE_LAYERS core io models mixture pumping analysis cases config)
+set(FUZZ_SOURCE_LAYERS core io models mixture aggregate pumping analysis cases config)
 set(FUZZ_SOURCES)
 foreach(layer ${FUZZ_SOURCE_LAYERS})
   file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
@@ -28,6 +28,8 @@ foreach(layer ${FUZZ_SOURCE_LAYERS})
 endforeach()
 # The WCSPH applicability probe is attached by the driver only; it needs solvers/sph.
 list(FILTER FUZZ_SOURCES EXCLUDE REGEX "analysis/applicability_probe.cpp$")
+# The geometries that place coarse aggregate fill the rigid-body table (solvers/, shared).
+list(APPEND FUZZ_SOURCES ${PROJECT_SOURCE_DIR}/src/solvers/rigid_clusters.cpp)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_executable(case_reader_fuzz case_reader_fuzz.cpp ${FUZZ_SOURCES})
 target_include_directories(case_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src ${TOMLPP_INCLUDE_DIR})
