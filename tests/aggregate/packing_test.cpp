@@ -12,6 +12,7 @@
 
 #include "aggregate/fill_region.hpp"
 #include "core/errors.hpp"
+#include "support/input_error.hpp"
 
 namespace freshflow::aggregate {
 namespace {
@@ -224,14 +225,7 @@ TEST(PackAggregate, SameSeedSamePackingOtherSeedAnother) {
   EXPECT_NE(first.body, other.body);
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using freshflow::testing::message_of;
 
 TEST(PackAggregate, RefusesAFractionAboveThePlacementLimit) {
   const double l0 = 0.005;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
+#include "support/input_error.hpp"
 
 namespace freshflow::io {
 namespace {
@@ -13,14 +14,7 @@ CaseReader reader_of(const std::string& text) {
   return CaseReader(toml::parse(text));
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::message_of;
 
 TEST(CaseReader, ReadsNumbersAndFillsDefaults) {
   auto r = reader_of("[run]\nspacing = 0.01\nsteps = 3\n");
