@@ -57,18 +57,23 @@ void NeighborSearch<D>::visit_candidates(const std::vector<Vec<D>>& positions, s
     lo[a] = std::max(c[a] - kCellsPerRadius, 0);
     hi[a] = std::min(c[a] + kCellsPerRadius, cells_[a] - 1);
   }
+  // The cells lo[0]..hi[0] of one row are consecutive, and so are their particles in the
+  // sorted arrays: each row of cells is one contiguous run of candidates.
   IVec<D> k = lo;
   while (true) {
-    std::size_t linear = 0;
-    for (int a = D - 1; a >= 0; --a)
-      linear = linear * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(k[a]);
-    for (auto s = cell_start_[linear]; s < cell_start_[linear + 1]; ++s) {
-      const auto j = static_cast<std::size_t>(cell_particles_[s]);
-      if (j == i) continue;
-      const double d2 = (positions[j] - xi).squaredNorm();
-      if (d2 < r2) visit(j, d2);
+    std::size_t row = 0;
+    for (int a = D - 1; a >= 1; --a)
+      row = row * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(k[a]);
+    row *= static_cast<std::size_t>(cells_[0]);
+    const auto last = cell_start_[row + static_cast<std::size_t>(hi[0]) + 1];
+    for (auto s = cell_start_[row + static_cast<std::size_t>(lo[0])]; s < last; ++s) {
+      const double d2 = (sorted_position_[static_cast<std::size_t>(s)] - xi).squaredNorm();
+      if (d2 < r2) {
+        const auto j = static_cast<std::size_t>(cell_particles_[static_cast<std::size_t>(s)]);
+        if (j != i) visit(j, d2);
+      }
     }
-    int a = 0;
+    int a = 1;
     while (a < D && ++k[a] > hi[a]) {
       k[a] = lo[a];
       ++a;
@@ -108,6 +113,10 @@ void NeighborSearch<D>::sort_into_cells(const std::vector<Vec<D>>& positions) {
   std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     cell_particles_[fill[cell[i]]++] = static_cast<std::int32_t>(i);
+  sorted_position_.resize(n);
+  for_each_index(n, [&](std::size_t s) {
+    sorted_position_[s] = positions[static_cast<std::size_t>(cell_particles_[s])];
+  });
 }
 
 template <int D>

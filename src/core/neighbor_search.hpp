@@ -94,6 +94,7 @@ class NeighborSearch {
   IVec<D> cells_ = IVec<D>::Zero();
   std::vector<std::int32_t> cell_start_;      // CSR over cells of the sorted particles
   std::vector<std::int32_t> cell_particles_;  // particle indices sorted by cell
+  std::vector<Vec<D>> sorted_position_;       // their positions in that order
   BlockedList wide_, near_;
 };
 
