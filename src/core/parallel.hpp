@@ -9,9 +9,15 @@
 
 namespace freshflow {
 
-/// Calls body(i) for every i in [0, n), in parallel.
+/// Calls body(i) for every i in [0, n), in parallel. One index, or one thread, runs the plain
+/// loop: an OpenMP region costs a futex wake-up even for a team of one (about 300 regions a
+/// step of the Krylov solvers; 10 % of a small 2D case's run on one thread, by perf).
 template <class Body>
 void for_each_index(std::size_t n, Body&& body) {
+  if (n <= 1 || omp_get_max_threads() == 1) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < count; ++i) body(static_cast<std::size_t>(i));
