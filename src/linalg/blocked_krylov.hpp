@@ -1,11 +1,10 @@
 #pragma once
-// The Krylov solvers written here for Jacobi (or no) preconditioning, on raw interleaved
+// Conjugate gradients written here for Jacobi (or no) preconditioning, on raw interleaved
 // storage (blocked_rows.hpp): every pass parallel over fixed blocks of rows, the partial sums
 // added in block order, so a solve gives the same bits for any thread count. Eigen's
-// ConjugateGradient and BiCGSTAB do their vector updates and dot products on one thread; on the
-// 3D column of 1e5 particles those were most of the pressure solve's time on the second thread
-// (docs/performance.md). The callers (sparse_solver.cpp, stacked_solver.cpp) handle warm starts
-// and zero right-hand sides; x holds the first guess on entry.
+// ConjugateGradient does its vector updates and dot products on one thread. The callers
+// (sparse_solver.cpp, stacked_solver.cpp) handle warm starts and zero right-hand sides; x holds
+// the first guess on entry.
 
 #include "linalg/sparse_solver.hpp"
 
@@ -15,9 +14,5 @@ namespace freshflow::linalg {
 /// the stopping test on the whole stacked residual.
 SolveReport blocked_conjugate_gradients(const SparseMatrix& a, const double* b, double* x,
                                         int columns, const SparseSolverParams& params);
-
-/// BiCGSTAB (van der Vorst 1992) with right Jacobi preconditioning on A x = b, one column.
-SolveReport blocked_bicgstab(const SparseMatrix& a, const double* b, double* x,
-                             const SparseSolverParams& params);
 
 }  // namespace freshflow::linalg

@@ -1,6 +1,6 @@
 #pragma once
 // The rows of a sparse system in fixed blocks: the unit of the parallel passes of the Krylov
-// solvers written here (stacked_solver.cpp, bicgstab.cpp) and of their partial sums, so that a
+// solvers written here (stacked_solver.cpp) and of their partial sums, so that a
 // sum is added up in the same order, and a solve gives the same bits, whatever the thread
 // count. m unknowns a row (m right-hand sides side by side) are stored interleaved,
 // x[k m + c].

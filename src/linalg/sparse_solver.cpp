@@ -26,9 +26,23 @@ SolveReport run(Solver& solver, const SparseMatrix& a, const Vector& b, Vector& 
 template <template <class, class> class Krylov>
 SolveReport with_preconditioner(const SparseMatrix& a, const Vector& b, Vector& x,
                                 const SparseSolverParams& params, AmgSolver& amg) {
-  if (params.preconditioner == Preconditioner::Amg) return amg.solve(a, b, x, params);
-  Krylov<SparseMatrix, Eigen::IncompleteLUT<double>> solver;  // Preconditioner::IncompleteLu
-  return run(solver, a, b, x, params);
+  switch (params.preconditioner) {
+    case Preconditioner::Jacobi: {
+      Krylov<SparseMatrix, Eigen::DiagonalPreconditioner<double>> solver;
+      return run(solver, a, b, x, params);
+    }
+    case Preconditioner::IncompleteLu: {
+      Krylov<SparseMatrix, Eigen::IncompleteLUT<double>> solver;
+      return run(solver, a, b, x, params);
+    }
+    case Preconditioner::None: {
+      Krylov<SparseMatrix, Eigen::IdentityPreconditioner> solver;
+      return run(solver, a, b, x, params);
+    }
+    case Preconditioner::Amg:
+      return amg.solve(a, b, x, params);
+  }
+  return {};
 }
 
 template <class M, class P>
@@ -43,12 +57,12 @@ SolveReport solve_keeping(const SparseMatrix& a, const Vector& b, Vector& x,
     x.setZero();
     return {0, 0.0, true};
   }
-  // Jacobi or none: the solvers written here, parallel throughout (blocked_krylov.hpp).
-  if (params.preconditioner == Preconditioner::Jacobi ||
-      params.preconditioner == Preconditioner::None)
-    return params.method == KrylovMethod::ConjugateGradient
-               ? blocked_conjugate_gradients(a, b.data(), x.data(), 1, params)
-               : blocked_bicgstab(a, b.data(), x.data(), params);
+  // Jacobi or none: conjugate gradients written here, parallel throughout
+  // (blocked_krylov.hpp); BiCGSTAB stays Eigen's (docs/performance.md, "Tried").
+  if (params.method == KrylovMethod::ConjugateGradient &&
+      (params.preconditioner == Preconditioner::Jacobi ||
+       params.preconditioner == Preconditioner::None))
+    return blocked_conjugate_gradients(a, b.data(), x.data(), 1, params);
   return params.method == KrylovMethod::ConjugateGradient
              ? with_preconditioner<Cg>(a, b, x, params, amg)
              : with_preconditioner<BiCg>(a, b, x, params, amg);
