@@ -83,20 +83,10 @@ void NeighborSearch<D>::visit_candidates(const std::vector<Vec<D>>& positions, s
 }
 
 template <int D>
-void NeighborSearch<D>::BlockedList::start(std::size_t particles, std::size_t block_count) {
-  blocks.resize(block_count);
-  for (auto& b : blocks) b.clear();
-  offset.assign(particles + 1, 0);
-}
-
-/// offset[i + 1] holds particle i's count on entry, the running offsets on exit.
-template <int D>
-void NeighborSearch<D>::BlockedList::join(std::size_t block_size) {
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  index.resize(static_cast<std::size_t>(offset.back()));
-  for_each_index(blocks.size(), [&](std::size_t b) {
-    std::copy(blocks[b].begin(), blocks[b].end(), index.begin() + offset[b * block_size]);
-  });
+std::size_t NeighborSearch<D>::BlockedList::size() const {
+  std::size_t total = 0;
+  for (const auto& b : blocks) total += b.size();
+  return total;
 }
 
 /// Counting sort of the particles by cell.
@@ -130,29 +120,28 @@ std::optional<std::size_t> NeighborSearch<D>::build(
   // are joined in order: each distance is computed once, and the lists do not depend on the
   // thread count.
   sort_into_cells(positions);
-  constexpr std::size_t block_size = 256;
+  constexpr std::size_t block_size = BlockedList::kBlockSize;
   const std::size_t blocks = (n + block_size - 1) / block_size;
   const bool near = near_radius_ > 0.0;
   const double near2 = near_radius_ * near_radius_;
-  wide_.start(n, blocks);
-  if (near) near_.start(n, blocks);
+  for (auto* list : {&wide_, &near_}) {
+    list->start.assign(n, 0);
+    list->blocks.resize(near || list == &wide_ ? blocks : 0);
+  }
   for_each_index(blocks, [&](std::size_t b) {
     auto& wide = wide_.blocks[b];
+    wide.clear();
+    if (near) near_.blocks[b].clear();
     for (std::size_t i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
+      wide_.start[i] = static_cast<std::uint32_t>(wide.size());
+      if (near) near_.start[i] = static_cast<std::uint32_t>(near_.blocks[b].size());
       if (!needs_neighbors[i]) continue;
-      const std::size_t wide_before = wide.size();
-      const std::size_t near_before = near ? near_.blocks[b].size() : 0;
       visit_candidates(positions, i, [&](std::size_t j, double d2) {
         wide.push_back(static_cast<std::int32_t>(j));
         if (near && d2 < near2) near_.blocks[b].push_back(static_cast<std::int32_t>(j));
       });
-      wide_.offset[i + 1] = static_cast<std::int64_t>(wide.size() - wide_before);
-      if (near)
-        near_.offset[i + 1] = static_cast<std::int64_t>(near_.blocks[b].size() - near_before);
     }
   });
-  wide_.join(block_size);
-  if (near) near_.join(block_size);
   return std::nullopt;
 }
 

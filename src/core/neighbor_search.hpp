@@ -5,8 +5,8 @@
 // neighbours of a particle lie in the 5^d cells around its own: (5/2)^d radii^d of candidates
 // instead of the 3^d of radius-wide cells (in 2D 105 instead of 151 for 53 neighbours at the
 // 4.1 l0 Laplacian). The list is compressed
-// (CSR): neighbours of i are index[offset[i] .. offset[i+1]), in cell order, independent of the
-// thread count. Particles that need no neighbours (dummy walls) get empty lists.
+// (CSR in blocks of 256 particles): the neighbours of i are a contiguous run, in cell order,
+// independent of the thread count. Particles that need no neighbours (dummy walls) get empty lists.
 //
 // A second, nearer radius (the MPS kernel's re = 2.1 l0 beside the Laplacian's 4.1 l0) gets its
 // own list, filtered from the first in the same pass and in the same order: the operators of
@@ -61,7 +61,7 @@ class NeighborSearch {
     return near_.range(i);
   }
   double near_radius() const { return near_radius_ > 0.0 ? near_radius_ : radius_; }
-  std::size_t pair_count() const { return wide_.index.size(); }
+  std::size_t pair_count() const { return wide_.size(); }
 
   /// The cell of a position, as one linear index; used to sort particles for memory locality.
   std::size_t cell_of(const Vec<D>& x) const;
@@ -69,19 +69,21 @@ class NeighborSearch {
   std::size_t sort_key(const Vec<D>& x) const;
 
  private:
-  /// A compressed list, filled block by block of particles (each block its own scratch, joined
-  /// in block order: the same list for any thread count).
+  /// A compressed list kept as it is filled, block by block of particles: each block's
+  /// neighbours in one array of its own, in particle order, with each particle's first entry
+  /// there (the same lists for any thread count, and no second copy to join them).
   struct BlockedList {
-    std::vector<std::int64_t> offset;
-    std::vector<std::int32_t> index;
-    std::vector<std::vector<std::int32_t>> blocks;  // scratch, kept for its capacity
+    static constexpr std::size_t kBlockSize = 256;
+    std::vector<std::uint32_t> start;               // a particle's first entry in its block
+    std::vector<std::vector<std::int32_t>> blocks;  // kept for their capacity
     Range range(std::size_t i) const {
-      return {index.data() + offset[i], index.data() + offset[i + 1]};
+      const auto& block = blocks[i / kBlockSize];
+      const std::size_t end =
+          (i + 1) % kBlockSize == 0 || i + 1 == start.size() ? block.size() : start[i + 1];
+      return {block.data() + start[i], block.data() + end};
     }
-    void start(std::size_t particles, std::size_t block_count);
-    void join(std::size_t block_size);
+    std::size_t size() const;
   };
-
   template <class Visit>
   void visit_candidates(const std::vector<Vec<D>>& positions, std::size_t i, Visit&& visit) const;
   void sort_into_cells(const std::vector<Vec<D>>& positions);
