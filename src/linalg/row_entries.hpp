@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -44,6 +45,43 @@ void pack_rows(std::size_t rows, Row row, SparseMatrix& matrix) {
       matrix.valuePtr()[outer[k] + static_cast<int>(e)] = entries[e].second;
     }
   });
+}
+
+/// Assembles a square CSR `matrix` of `rows` rows in its own arrays: row k has at most
+/// bound(k) entries, which fill(k, entries) appends to `entries` (an emptied scratch vector of
+/// the calling thread) in any order, repeats allowed; they are merged by column and written at
+/// the row's slot, and the rows are then moved together. The matrix is never held twice, nor as
+/// (column, value) pairs: on the 3D column that scratch was 16 bytes an entry beside the
+/// matrix's 12 (docs/performance.md). Rows are filled in parallel.
+template <class Bound, class Fill>
+void assemble_rows(std::size_t rows, Bound bound, Fill fill, SparseMatrix& matrix) {
+  std::vector<std::int64_t> slot(rows + 1, 0);
+  for (std::size_t k = 0; k < rows; ++k)
+    slot[k + 1] = slot[k] + static_cast<std::int64_t>(bound(k));
+  std::vector<int> size(rows, 0);
+  matrix.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+  matrix.resizeNonZeros(static_cast<Eigen::Index>(slot[rows]));
+  int* inner = matrix.innerIndexPtr();
+  double* value = matrix.valuePtr();
+  for_each_index(rows, [&](std::size_t k) {
+    thread_local std::vector<std::pair<int, double>> entries;
+    entries.clear();
+    fill(k, entries);
+    const std::size_t merged = merge_row_entries(entries.data(), entries.size());
+    for (std::size_t e = 0; e < merged; ++e) {
+      inner[slot[k] + static_cast<std::int64_t>(e)] = entries[e].first;
+      value[slot[k] + static_cast<std::int64_t>(e)] = entries[e].second;
+    }
+    size[k] = static_cast<int>(merged);
+  });
+  int* outer = matrix.outerIndexPtr();
+  outer[0] = 0;
+  for (std::size_t k = 0; k < rows; ++k) {  // left to right: a row never moves right
+    std::copy_n(inner + slot[k], size[k], inner + outer[k]);
+    std::copy_n(value + slot[k], size[k], value + outer[k]);
+    outer[k + 1] = outer[k] + size[k];
+  }
+  matrix.resizeNonZeros(outer[rows]);
 }
 
 }  // namespace freshflow::linalg

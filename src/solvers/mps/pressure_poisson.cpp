@@ -33,26 +33,19 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
     }
   const std::size_t rows = particle_of_.size();
 
-  // Each row's entries go to a scratch slot sized by its neighbour count (+1 for the diagonal),
-  // are sorted and merged there (dummies sharing a source), then packed into CSR.
-  std::vector<std::int64_t> slot(rows + 1, 0);
-  for (std::size_t k = 0; k < rows; ++k)
-    slot[k + 1] = slot[k] +
-                  static_cast<std::int64_t>(problem.neighbors.neighbors(particle_of_[k]).size()) +
-                  1;
-  std::vector<std::pair<int, double>> scratch(static_cast<std::size_t>(slot[rows]));
-  std::vector<int> row_size(rows, 0);
   rhs_.resize(static_cast<Eigen::Index>(rows));
-
   const double c = ops.pressure_laplacian_coefficient();
   const double dt = problem.time_step;
   const auto& x = problem.position;
-  for_each_index(rows, [&](std::size_t k) {
+  // A row has at most its neighbours and its diagonal; dummies sharing a source are merged.
+  const auto bound = [&](std::size_t k) {
+    return problem.neighbors.neighbors(particle_of_[k]).size() + 1;
+  };
+  const auto fill = [&](std::size_t k, std::vector<std::pair<int, double>>& entries) {
     const std::size_t i = particle_of_[k];
-    auto* entries = scratch.data() + slot[k];
-    int count = 0;
     double diagonal = 0.0;
     double known = 0.0;  // dummy offsets, moved to the right side
+    const bool surface = particles.free_surface[i];
     for (auto j : problem.neighbors.neighbors(i)) {
       const auto s = static_cast<std::size_t>(particles.pressure_source[j]);
       if (s == i) continue;
@@ -61,18 +54,15 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
       const double a = c * w * 2.0 / (problem.density[i] + problem.density[j]);
       diagonal += a;
       known += a * problem.pressure_offset[j];
-      if (unknown_of_[s] >= 0 && !particles.free_surface[s])
-        entries[count++] = {unknown_of_[s], -a};
+      if (!surface && unknown_of_[s] >= 0 && !particles.free_surface[s])
+        entries.emplace_back(unknown_of_[s], -a);
     }
-    if (particles.free_surface[i]) {  // P = 0: its own row, scaled like the others
-      entries[0] = {static_cast<int>(k), diagonal > 0.0 ? diagonal : 1.0};
-      row_size[k] = 1;
+    if (surface) {  // P = 0: its own row, scaled like the others
+      entries.emplace_back(static_cast<int>(k), diagonal > 0.0 ? diagonal : 1.0);
       rhs_[static_cast<Eigen::Index>(k)] = 0.0;
       return;
     }
-    entries[count++] = {static_cast<int>(k), diagonal};
-    row_size[k] =
-        static_cast<int>(linalg::merge_row_entries(entries, static_cast<std::size_t>(count)));
+    entries.emplace_back(static_cast<int>(k), diagonal);
     const double divergence =
         problem.divergence_weight == 0.0
             ? 0.0
@@ -82,15 +72,8 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
         (problem.number_density[i] - ops.n0()) / (ops.n0() * ops.dilation_sensitivity());
     rhs_[static_cast<Eigen::Index>(k)] =
         -divergence / dt + problem.density_relaxation * density_error / (dt * dt) + known;
-  });
-
-  linalg::pack_rows(
-      rows,
-      [&](std::size_t k) {
-        return std::span<const std::pair<int, double>>(scratch.data() + slot[k],
-                                                       static_cast<std::size_t>(row_size[k]));
-      },
-      matrix_);
+  };
+  linalg::assemble_rows(rows, bound, fill, matrix_);
 }
 
 template <int D>
