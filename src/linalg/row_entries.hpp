@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -47,39 +48,53 @@ void pack_rows(std::size_t rows, Row row, SparseMatrix& matrix) {
   });
 }
 
-/// Assembles a square CSR `matrix` of `rows` rows in its own arrays: row k has at most
-/// bound(k) entries, which fill(k, entries) appends to `entries` (an emptied scratch vector of
-/// the calling thread) in any order, repeats allowed; they are merged by column and written at
-/// the row's slot, and the rows are then moved together. The matrix is never held twice, nor as
-/// (column, value) pairs: on the 3D column that scratch was 16 bytes an entry beside the
-/// matrix's 12 (docs/performance.md). Rows are filled in parallel.
+using RowEntries = std::vector<std::pair<int, double>>;
+
+/// Assembles a square CSR `matrix` of items * width rows in its own arrays: item k owns rows
+/// k width .. k width + width - 1, each with at most bound(k) entries, which fill(k, rows)
+/// appends to `rows` (a span of `width` emptied scratch rows of the calling thread) in any
+/// order, repeats allowed. Each row is merged by column and written at its slot, and the rows
+/// are then moved together: the matrix is never held twice, nor kept as (column, value) pairs
+/// (16 bytes an entry beside the matrix's 12; docs/performance.md). Items are filled in
+/// parallel. A row longer than its bound is a bug of the caller's bound: std::logic_error.
 template <class Bound, class Fill>
-void assemble_rows(std::size_t rows, Bound bound, Fill fill, SparseMatrix& matrix) {
+void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
+                   SparseMatrix& matrix) {
+  const std::size_t rows = items * width;
   std::vector<std::int64_t> slot(rows + 1, 0);
-  for (std::size_t k = 0; k < rows; ++k)
-    slot[k + 1] = slot[k] + static_cast<std::int64_t>(bound(k));
+  for (std::size_t k = 0; k < items; ++k) {
+    const auto b = static_cast<std::int64_t>(bound(k));
+    for (std::size_t c = 0; c < width; ++c) slot[k * width + c + 1] = slot[k * width + c] + b;
+  }
   std::vector<int> size(rows, 0);
   matrix.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
   matrix.resizeNonZeros(static_cast<Eigen::Index>(slot[rows]));
   int* inner = matrix.innerIndexPtr();
   double* value = matrix.valuePtr();
-  for_each_index(rows, [&](std::size_t k) {
-    thread_local std::vector<std::pair<int, double>> entries;
-    entries.clear();
-    fill(k, entries);
-    const std::size_t merged = merge_row_entries(entries.data(), entries.size());
-    for (std::size_t e = 0; e < merged; ++e) {
-      inner[slot[k] + static_cast<std::int64_t>(e)] = entries[e].first;
-      value[slot[k] + static_cast<std::int64_t>(e)] = entries[e].second;
+  for_each_index(items, [&](std::size_t k) {
+    thread_local std::vector<RowEntries> scratch;
+    scratch.resize(width);
+    for (auto& row : scratch) row.clear();
+    fill(k, std::span<RowEntries>(scratch.data(), width));
+    for (std::size_t c = 0; c < width; ++c) {
+      auto& row = scratch[c];
+      const std::size_t r = k * width + c;
+      if (static_cast<std::int64_t>(row.size()) > slot[r + 1] - slot[r])
+        throw std::logic_error("assemble_rows: a row has more entries than its bound");
+      const std::size_t merged = merge_row_entries(row.data(), row.size());
+      for (std::size_t e = 0; e < merged; ++e) {
+        inner[slot[r] + static_cast<std::int64_t>(e)] = row[e].first;
+        value[slot[r] + static_cast<std::int64_t>(e)] = row[e].second;
+      }
+      size[r] = static_cast<int>(merged);
     }
-    size[k] = static_cast<int>(merged);
   });
   int* outer = matrix.outerIndexPtr();
   outer[0] = 0;
-  for (std::size_t k = 0; k < rows; ++k) {  // left to right: a row never moves right
-    std::copy_n(inner + slot[k], size[k], inner + outer[k]);
-    std::copy_n(value + slot[k], size[k], value + outer[k]);
-    outer[k + 1] = outer[k] + size[k];
+  for (std::size_t r = 0; r < rows; ++r) {  // left to right: a row never moves right
+    std::copy_n(inner + slot[r], size[r], inner + outer[r]);
+    std::copy_n(value + slot[r], size[r], value + outer[r]);
+    outer[r + 1] = outer[r] + size[r];
   }
   matrix.resizeNonZeros(outer[rows]);
 }

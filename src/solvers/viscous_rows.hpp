@@ -42,25 +42,7 @@ struct FluidUnknowns {
   bool is_unknown(std::size_t j) const { return unknown_of[j] >= 0; }
 };
 
-using RowEntries = std::vector<std::pair<int, double>>;
-
-/// Builds `blocks` blocks of `width` rows each: build(k, rows) fills the entries of block k's
-/// rows (a span of `width` emptied rows, diagonal included), in parallel over the blocks; the
-/// entries are then merged by column and packed into `matrix`.
-template <class BuildBlock>
-void assemble_viscous_rows(std::size_t blocks, std::size_t width, std::vector<RowEntries>& rows,
-                           BuildBlock build, linalg::SparseMatrix& matrix) {
-  rows.resize(blocks * width);
-  for_each_index(blocks, [&](std::size_t k) {
-    const std::span<RowEntries> block(rows.data() + k * width, width);
-    for (auto& row : block) row.clear();
-    build(k, block);
-    for (auto& row : block) row.resize(linalg::merge_row_entries(row.data(), row.size()));
-  });
-  linalg::pack_rows(
-      rows.size(), [&](std::size_t r) { return std::span<const std::pair<int, double>>(rows[r]); },
-      matrix);
-}
+using linalg::RowEntries;
 
 /// One scalar row under assembly: c_i + sum_j a_ij on the diagonal, -a_ij on a fluid
 /// neighbour's column, a_ij u_j of a known neighbour on the right side.

@@ -59,7 +59,18 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     }
     row.finish(static_cast<int>(k), rhs_);
   };
-  assemble_viscous_rows(rows, 1, row_entries_, build, matrix_);
+  // A row's entries: its neighbours, their ghosts' stencils and the diagonal.
+  const auto bound = [&](std::size_t k) {
+    const std::size_t i = unknowns_.particle_of[k];
+    std::size_t count = 1;
+    for (auto j : problem.neighbors.neighbors(i)) {
+      ++count;
+      if (ghosts && unknown_of[j] < 0 && ghosts->gain[j] != 0.0)
+        count += ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])].size();
+    }
+    return count;
+  };
+  linalg::assemble_rows(rows, 1, bound, build, matrix_);
 
   // The components share the matrix. Conjugate gradients solve them as one stacked system
   // (the matrix read once an iteration for all of them, rows in parallel: stacked_solver.hpp).

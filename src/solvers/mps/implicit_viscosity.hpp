@@ -41,7 +41,6 @@ class ImplicitViscosity final : public ViscousOperator<D> {
 
  private:
   FluidUnknowns unknowns_;
-  std::vector<RowEntries> row_entries_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_;       ///< one column per component
   linalg::ColumnBlock solution_;  ///< the stacked solve's unknowns

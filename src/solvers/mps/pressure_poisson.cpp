@@ -41,7 +41,8 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
   const auto bound = [&](std::size_t k) {
     return problem.neighbors.neighbors(particle_of_[k]).size() + 1;
   };
-  const auto fill = [&](std::size_t k, std::vector<std::pair<int, double>>& entries) {
+  const auto fill = [&](std::size_t k, std::span<linalg::RowEntries> row) {
+    auto& entries = row[0];
     const std::size_t i = particle_of_[k];
     double diagonal = 0.0;
     double known = 0.0;  // dummy offsets, moved to the right side
@@ -73,7 +74,7 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
     rhs_[static_cast<Eigen::Index>(k)] =
         -divergence / dt + problem.density_relaxation * density_error / (dt * dt) + known;
   };
-  linalg::assemble_rows(rows, bound, fill, matrix_);
+  linalg::assemble_rows(rows, 1, bound, fill, matrix_);
 }
 
 template <int D>

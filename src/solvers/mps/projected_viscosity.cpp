@@ -85,7 +85,19 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
       rhs_[static_cast<Eigen::Index>(D * k) + c] = known[c];
     }
   };
-  assemble_viscous_rows(blocks, D, row_entries_, build, matrix_);
+  // Each of a particle's D rows: D entries for each neighbour and ghost-stencil member, and
+  // the diagonal block's D.
+  const auto bound = [&](std::size_t k) {
+    const std::size_t i = unknowns_.particle_of[k];
+    std::size_t couplings = 1;
+    for (auto j : problem.neighbors.neighbors(i)) {
+      ++couplings;
+      if (ghosts && unknown_of[j] < 0 && ghosts->gain[j] != 0.0)
+        couplings += ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])].size();
+    }
+    return D * couplings;
+  };
+  linalg::assemble_rows(blocks, D, bound, build, matrix_);
 
   solution_.resize(static_cast<Eigen::Index>(rows));
   for (std::size_t k = 0; k < blocks; ++k)

@@ -50,7 +50,6 @@ class ProjectedViscosity final : public ViscousOperator<D> {
 
  private:
   FluidUnknowns unknowns_;
-  std::vector<RowEntries> row_entries_;
   linalg::SparseMatrix matrix_;
   linalg::Vector rhs_;
   linalg::Vector solution_;

@@ -36,7 +36,10 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
     }
     row.finish(static_cast<int>(k), rhs_);
   };
-  assemble_viscous_rows(rows, 1, rows_, build, matrix_);
+  const auto bound = [&](std::size_t k) {  // the neighbours and the diagonal
+    return neighbors.neighbors(unknowns_.particle_of[k]).size() + 1;
+  };
+  linalg::assemble_rows(rows, 1, bound, build, matrix_);
   auto cg = params;
   cg.method = linalg::KrylovMethod::ConjugateGradient;
   cg.warm_start = true;  // from u*

@@ -46,7 +46,6 @@ class SphImplicitViscosity {
 
  private:
   FluidUnknowns unknowns_;
-  std::vector<RowEntries> rows_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_, solution_;
 };
