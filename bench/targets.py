@@ -144,6 +144,7 @@ def plot_scaling(points, png):
 set output '{png}'
 set logscale xy
 set grid
+set xrange [{points[0][0] / 1.5}:{points[-1][0] * 1.5}]
 set xlabel 'fluid particles N'
 set ylabel 'wall time a step (s), 2 threads'
 set y2label 'pressure iterations a step'

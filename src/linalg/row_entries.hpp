@@ -1,8 +1,10 @@
 #pragma once
-// One row of a sparse matrix under assembly: (column, value) pairs gathered in any order,
-// possibly with repeats (dummy walls sharing a pressure source, implicit ghosts' stencils).
+// Assembling a sparse matrix row by row: a row's (column, value) pairs are gathered in any
+// order, possibly with repeats (dummy walls sharing a pressure source, implicit ghosts'
+// stencils), merged by column, and written straight into the CSR matrix's own arrays.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -29,25 +31,6 @@ inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t 
   return merged;
 }
 
-/// Packs `rows` rows of sorted, merged (column, value) entries into `matrix` (square, CSR):
-/// row(k) gives row k as a std::span<const std::pair<int, double>>. The rows are copied in
-/// parallel.
-template <class Row>
-void pack_rows(std::size_t rows, Row row, SparseMatrix& matrix) {
-  std::vector<int> outer(rows + 1, 0);
-  for (std::size_t k = 0; k < rows; ++k) outer[k + 1] = outer[k] + static_cast<int>(row(k).size());
-  matrix.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-  matrix.resizeNonZeros(outer[rows]);
-  std::copy(outer.begin(), outer.end(), matrix.outerIndexPtr());
-  for_each_index(rows, [&](std::size_t k) {
-    const std::span<const std::pair<int, double>> entries = row(k);
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      matrix.innerIndexPtr()[outer[k] + static_cast<int>(e)] = entries[e].first;
-      matrix.valuePtr()[outer[k] + static_cast<int>(e)] = entries[e].second;
-    }
-  });
-}
-
 using RowEntries = std::vector<std::pair<int, double>>;
 
 /// Assembles a square CSR `matrix` of items * width rows in its own arrays: item k owns rows
@@ -71,6 +54,7 @@ void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
   matrix.resizeNonZeros(static_cast<Eigen::Index>(slot[rows]));
   int* inner = matrix.innerIndexPtr();
   double* value = matrix.valuePtr();
+  std::atomic<bool> overflow{false};  // thrown after the parallel loop, not from inside it
   for_each_index(items, [&](std::size_t k) {
     thread_local std::vector<RowEntries> scratch;
     scratch.resize(width);
@@ -79,8 +63,10 @@ void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
     for (std::size_t c = 0; c < width; ++c) {
       auto& row = scratch[c];
       const std::size_t r = k * width + c;
-      if (static_cast<std::int64_t>(row.size()) > slot[r + 1] - slot[r])
-        throw std::logic_error("assemble_rows: a row has more entries than its bound");
+      if (static_cast<std::int64_t>(row.size()) > slot[r + 1] - slot[r]) {
+        overflow = true;
+        return;
+      }
       const std::size_t merged = merge_row_entries(row.data(), row.size());
       for (std::size_t e = 0; e < merged; ++e) {
         inner[slot[r] + static_cast<std::int64_t>(e)] = row[e].first;
@@ -89,6 +75,7 @@ void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
       size[r] = static_cast<int>(merged);
     }
   });
+  if (overflow) throw std::logic_error("assemble_rows: a row has more entries than its bound");
   int* outer = matrix.outerIndexPtr();
   outer[0] = 0;
   for (std::size_t r = 0; r < rows; ++r) {  // left to right: a row never moves right
