@@ -27,15 +27,14 @@ class BlockedRows {
   std::size_t begin(std::size_t b) const { return b * kBlockRows * M; }
   std::size_t end(std::size_t b) const { return std::min(rows_, (b + 1) * kBlockRows) * M; }
 
-  /// q = (A (x) I) p for the rows of block b; returns the block's share of w . q (w = p when
-  /// null). Four partial sums a row: one running sum would wait on each multiply-add's latency
-  /// (a row has 50-60 entries at the 4.1 l0 Laplacian in 2D, about 290 in 3D).
-  double product_block(std::size_t b, const double* p, double* q, const double* w = nullptr) const {
+  /// q = (A (x) I) p for the rows of block b; returns the block's share of p . q. Four partial
+  /// sums a row: one running sum would wait on each multiply-add's latency (a row has 50-60
+  /// entries at the 4.1 l0 Laplacian in 2D, about 290 in 3D).
+  double product_block(std::size_t b, const double* p, double* q) const {
     const int* outer = a_.outerIndexPtr();
     const int* inner = a_.innerIndexPtr();
     const double* value = a_.valuePtr();
-    if (w == nullptr) w = p;
-    double wq = 0.0;
+    double pq = 0.0;
     for (std::size_t k = begin(b) / M; k < end(b) / M; ++k) {
       double sum[4][M] = {};
       int e = outer[k];
@@ -50,10 +49,10 @@ class BlockedRows {
       }
       for (int c = 0; c < M; ++c) {
         q[k * M + c] = (sum[0][c] + sum[1][c]) + (sum[2][c] + sum[3][c]);
-        wq += w[k * M + c] * q[k * M + c];
+        pq += p[k * M + c] * q[k * M + c];
       }
     }
-    return wq;
+    return pq;
   }
 
   /// Runs body(b) for every block in parallel and adds up what the blocks return, in order.

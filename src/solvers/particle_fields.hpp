@@ -81,7 +81,8 @@ double harmonic_mean_viscosity(const Particles<D>& particles, std::size_t i,
   double inverse_sum = 0.0;
   int count = 0;
   for (auto j : neighbors) {
-    if (j == i || particles.type[j] != ParticleType::Fluid || !(particles.viscosity[j] > 0.0))
+    if (static_cast<std::size_t>(j) == i || particles.type[j] != ParticleType::Fluid ||
+        !(particles.viscosity[j] > 0.0))
       continue;
     inverse_sum += 1.0 / particles.viscosity[j];
     ++count;

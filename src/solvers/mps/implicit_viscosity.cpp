@@ -59,16 +59,8 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     }
     row.finish(static_cast<int>(k), rhs_);
   };
-  // A row's entries: its neighbours, their ghosts' stencils and the diagonal.
   const auto bound = [&](std::size_t k) {
-    const std::size_t i = unknowns_.particle_of[k];
-    std::size_t count = 1;
-    for (auto j : problem.neighbors.neighbors(i)) {
-      ++count;
-      if (ghosts && unknown_of[j] < 0 && ghosts->gain[j] != 0.0)
-        count += ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])].size();
-    }
-    return count;
+    return viscous_couplings(problem, unknown_of, unknowns_.particle_of[k]);
   };
   linalg::assemble_rows(rows, 1, bound, build, matrix_);
 

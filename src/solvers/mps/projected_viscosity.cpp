@@ -85,17 +85,8 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
       rhs_[static_cast<Eigen::Index>(D * k) + c] = known[c];
     }
   };
-  // Each of a particle's D rows: D entries for each neighbour and ghost-stencil member, and
-  // the diagonal block's D.
-  const auto bound = [&](std::size_t k) {
-    const std::size_t i = unknowns_.particle_of[k];
-    std::size_t couplings = 1;
-    for (auto j : problem.neighbors.neighbors(i)) {
-      ++couplings;
-      if (ghosts && unknown_of[j] < 0 && ghosts->gain[j] != 0.0)
-        couplings += ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])].size();
-    }
-    return D * couplings;
+  const auto bound = [&](std::size_t k) {  // D entries a row for each coupling
+    return D * viscous_couplings(problem, unknown_of, unknowns_.particle_of[k]);
   };
   linalg::assemble_rows(blocks, D, bound, build, matrix_);
 

@@ -34,6 +34,23 @@ struct ViscosityProblem {
   const WallGhosts<D>* ghosts = nullptr;
 };
 
+/// The columns the viscous row of fluid particle i can couple to, counted generously: itself,
+/// each neighbour, and each member of an implicit ghost neighbour's mirror stencil. With the
+/// unknowns' numbering `unknown_of`, it bounds a row for linalg::assemble_rows (a row of the
+/// projected form has D entries for each).
+template <int D>
+std::size_t viscous_couplings(const ViscosityProblem<D>& problem,
+                              const std::vector<int>& unknown_of, std::size_t i) {
+  const WallGhosts<D>* ghosts = problem.ghosts;
+  std::size_t count = 1;
+  for (auto j : problem.neighbors.neighbors(i)) {
+    ++count;
+    if (ghosts && unknown_of[j] < 0 && ghosts->gain[j] != 0.0)
+      count += ghosts->stencil[static_cast<std::size_t>(ghosts->source[j])].size();
+  }
+  return count;
+}
+
 template <int D>
 class ViscousOperator {
  public:
