@@ -78,6 +78,20 @@ SparseMatrix grid_operator(int m, double c) {
   return a;
 }
 
+/// What solve() returns on 1 and on 2 threads, which must be the same to the last bit (rows in
+/// parallel, sums in a fixed order).
+template <class Solve>
+auto same_on_one_and_two_threads(Solve solve) {
+  std::vector<decltype(solve())> answers;
+  for (int threads : {1, 2}) {
+    set_thread_count(threads);
+    answers.push_back(solve());
+  }
+  set_thread_count(1);
+  EXPECT_EQ((answers[0] - answers[1]).cwiseAbs().maxCoeff(), 0.0);
+  return answers[0];
+}
+
 TEST(SparseSolver, MultigridIterationsDoNotGrowWithTheGridWhileJacobiDoes) {
   // -lap u = 2 (x(1-x) + y(1-y)) has u = x(1-x) y(1-y), which the 5-point stencil differentiates
   // exactly (quadratic in each direction), so the discrete solution is the exact one.
@@ -133,25 +147,22 @@ TEST(SparseSolver, JacobiCgIsEigensAnswerWithTheSameBitsOnAnyThreadCount) {
   for (int k = 0; k < m * m; ++k) b[k] = std::sin(0.1 * k) + 1.0;
   const SparseSolverParams p{KrylovMethod::ConjugateGradient, Preconditioner::Jacobi, 1e-11, 5000,
                              false};
-  std::vector<Vector> answers;
-  for (int threads : {1, 2}) {
-    set_thread_count(threads);
-    Vector x;
-    const auto report = solve(a, b, x, p);
-    ASSERT_TRUE(report.converged);
+  const Vector x = same_on_one_and_two_threads([&] {
+    Vector solution;
+    const auto report = solve(a, b, solution, p);
+    EXPECT_TRUE(report.converged);
     EXPECT_GT(report.iterations, 50);
-    EXPECT_LT((a * x - b).norm() / b.norm(), 1e-10);  // recursive residual 1e-11, drift below 10x
-    answers.push_back(x);
-  }
-  set_thread_count(1);
-  EXPECT_EQ((answers[0] - answers[1]).cwiseAbs().maxCoeff(), 0.0);
+    // the recursive residual is 1e-11; its drift from the true one stays below 10x
+    EXPECT_LT((a * solution - b).norm() / b.norm(), 1e-10);
+    return solution;
+  });
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
                            Eigen::DiagonalPreconditioner<double>>
       eigen;
   eigen.setTolerance(1e-11);
   eigen.compute(a);
   const Vector reference = eigen.solve(b);
-  EXPECT_LT((answers[0] - reference).norm() / reference.norm(), 1e-8);
+  EXPECT_LT((x - reference).norm() / reference.norm(), 1e-8);
 }
 
 // hypre's PCG takes its first step before it tests the residual: at most one iteration.
@@ -178,28 +189,23 @@ TEST(StackedSolver, SolvesEachColumnAsItsOwnSystemWould) {
   for (int k = 0; k < m * m; ++k) b.row(k) << 1.0, std::sin(0.05 * k), 1e-3 * std::cos(0.2 * k);
   const SparseSolverParams p{KrylovMethod::ConjugateGradient, Preconditioner::Jacobi, 1e-10, 5000,
                              false};
-  std::vector<ColumnBlock> answers;
-  for (int threads : {1, 2}) {
-    set_thread_count(threads);
-    ColumnBlock x;
-    const auto report = solve_stacked(a, b, x, p);
-    ASSERT_TRUE(report.converged);
-    EXPECT_LE((b - ColumnBlock(a * x)).norm() / b.norm(), 1e-10);
-    answers.push_back(x);
-  }
-  set_thread_count(1);
-  EXPECT_EQ((answers[0] - answers[1]).cwiseAbs().maxCoeff(), 0.0);
+  ColumnBlock x = same_on_one_and_two_threads([&] {
+    ColumnBlock solution;
+    EXPECT_TRUE(solve_stacked(a, b, solution, p).converged);
+    EXPECT_LE((b - ColumnBlock(a * solution)).norm() / b.norm(), 1e-10);
+    return solution;
+  });
   for (int c = 0; c < 3; ++c) {
     Vector alone;
     const Vector bc = b.col(c);
     ASSERT_TRUE(solve(a, bc, alone, p).converged);
     // The block test bounds each column's residual by 1e-10 |B|: the small third column is
     // as accurate in absolute terms as the others.
-    EXPECT_LT((Vector(answers[0].col(c)) - alone).norm(), 1e-7 * b.norm()) << c;
+    EXPECT_LT((Vector(x.col(c)) - alone).norm(), 1e-7 * b.norm()) << c;
   }
-  EXPECT_THROW(solve_stacked(a, b, answers[0],
-                             {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-10, 100, false}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      solve_stacked(a, b, x, {KrylovMethod::BiCgStab, Preconditioner::Jacobi, 1e-10, 100, false}),
+      std::invalid_argument);
 }
 
 TEST(SparseSolver, KeptMultigridHierarchyServesLaterMatricesOfTheSameSize) {
