@@ -3,7 +3,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include "linalg/amg_solver.hpp"
-#include "linalg/blocked_krylov.hpp"
+#include "linalg/stacked_solver.hpp"
 
 namespace freshflow::linalg {
 namespace {
@@ -58,7 +58,7 @@ SolveReport solve_keeping(const SparseMatrix& a, const Vector& b, Vector& x,
     return {0, 0.0, true};
   }
   // Jacobi or none: conjugate gradients written here, parallel throughout
-  // (blocked_krylov.hpp); BiCGSTAB stays Eigen's (docs/performance.md, "Tried").
+  // (stacked_solver.hpp); BiCGSTAB stays Eigen's (docs/performance.md, "Tried").
   if (params.method == KrylovMethod::ConjugateGradient &&
       (params.preconditioner == Preconditioner::Jacobi ||
        params.preconditioner == Preconditioner::None))

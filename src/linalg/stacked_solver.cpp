@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/parallel.hpp"
-#include "linalg/blocked_krylov.hpp"
 #include "linalg/blocked_rows.hpp"
 
 namespace freshflow::linalg {

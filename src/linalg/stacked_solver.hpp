@@ -31,4 +31,10 @@ using ColumnBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlock& x,
                           const SparseSolverParams& params);
 
+/// The same conjugate gradients on raw interleaved storage, x[k columns + c] (the first guess on
+/// entry): the caller has handled warm starts and zero right-hand sides. linalg::solve takes its
+/// one-column Jacobi CG from here.
+SolveReport blocked_conjugate_gradients(const SparseMatrix& a, const double* b, double* x,
+                                        int columns, const SparseSolverParams& params);
+
 }  // namespace freshflow::linalg

@@ -137,7 +137,7 @@ TEST(SparseSolver, MultigridBiCgStabSolvesANonsymmetricSystemLikeEigens) {
 }
 
 TEST(SparseSolver, JacobiCgIsEigensAnswerWithTheSameBitsOnAnyThreadCount) {
-  // Ours runs every pass in parallel over fixed blocks of rows (blocked_krylov.hpp): on the
+  // Ours runs every pass in parallel over fixed blocks of rows (stacked_solver.hpp): on the
   // 5-point Laplacian of 3600 rows (8 blocks) it reaches the tolerance in the true residual,
   // agrees with Eigen's conjugate gradients (the same method, one thread) to a small multiple
   // of the tolerance, and gives the same bits on 1 and 2 threads.
