@@ -40,12 +40,20 @@ output_interval = 1.0     # s
 no_slip_ghosts = "implicit"  # the verified no-slip wall for a stiff viscous solve (docs/dam_break.md)
 pressure_predictor = false   # the verified choice for a yield-stress flow stopping on a floor:
                              # the Bingham collapse's run-out within 5 % (docs/dam_break.md)
-
+viscous_stress = "laplacian"  # the thesis's viscous term (3.8) and (4.3), as it ran the L-box
+{dpmp_settings}
 [solver.pressure]
 preconditioner = "amg"    # 14 pressure iterations a step where Jacobi takes about 120
 
 [wall]
 slip = "none"             # the thesis's runs: no slip at the L-box's walls (Section 4.5.2)
+"""
+
+# The settings the L-box's two-phase results (docs/lbox.md) were measured with; the two-phase
+# defaults (the corrected gradient and one projection) are not yet measured on the L-box.
+DPMP_SETTINGS = """\
+pressure_gradient = "standard"  # docs/lbox.md's results; the two-phase default is "corrected"
+rigid_projections = 2           # docs/lbox.md's results; the default is 1 (docs/dpmp.md)
 """
 
 MATERIAL = """
@@ -87,7 +95,7 @@ for number, s in lbox["series"].items():
             exp_d=s["exp"]["flow_distance_m"], exp_t=s["exp"]["stop_time_s"],
             thesis=f"{run['flow_distance_m']} m / {run['stop_time_s']} s "
                    f"({'DPMP' if dpmp else 'one phase'})",
-            spacing=lbox["particle_spacing_m"])
+            spacing=lbox["particle_spacing_m"], dpmp_settings=DPMP_SETTINGS if dpmp else "")
         if dpmp:
             text += MATERIAL.format(what="the mortar", density=s["mortar"]["density"],
                                     density_source="Table 4.4",

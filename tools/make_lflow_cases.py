@@ -51,6 +51,10 @@ theta_f = {theta_f}
 phi = {phi}
 c_w1 = {c_w1}
 
+[mps]
+viscous_stress = "laplacian"  # the thesis's viscous term (3.8), as it ran these cases; the default
+                              # for a yield-stress law is the projected form (docs/imps.md)
+
 [wall]                    # Murata's boundary slippage resistance tau = alpha V + A (3.20)
 slip = "murata"
 viscous_constant = {alpha}  # alpha, Pa s/m, Table 3.3

@@ -50,16 +50,6 @@ ImpsParams read_mps(CaseReader& r) {
   p.density_relaxation =
       r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
-  p.corrected_pressure_gradient =
-      r.choice("mps.pressure_gradient", "standard", {"standard", "corrected"}) == "corrected";
-  const auto viscous_stress =
-      r.choice("mps.viscous_stress", "laplacian", {"laplacian", "symmetric", "projected"});
-  p.viscous_stress = viscous_stress == "symmetric"   ? ImpsParams::ViscousStress::Symmetric
-                     : viscous_stress == "projected" ? ImpsParams::ViscousStress::Projected
-                                                     : ImpsParams::ViscousStress::Laplacian;
-  p.no_slip_ghosts = r.choice("mps.no_slip_ghosts", "lagged", {"lagged", "implicit"}) == "implicit"
-                         ? ImpsParams::NoSlipGhosts::Implicit
-                         : ImpsParams::NoSlipGhosts::Lagged;
   p.rigid_projections =
       static_cast<int>(r.integer("mps.rigid_projections", p.rigid_projections, 1, 50));
   return p;
@@ -117,6 +107,77 @@ Material read_material(CaseReader& r) {
   return m;
 }
 
+/// `mps.pressure_gradient`: "auto" takes each particle's corrected gradient where the case has
+/// coarse-aggregate clusters, and (3.13)'s d/n0 elsewhere. With one projection a step it is
+/// the choice that settles an aggregate nearest the theory and holds it in a Bingham mortar
+/// below the static criterion (docs/dpmp.md, "In a Bingham mortar"); as the default of a
+/// one-phase flow it made the water dam break's front run ahead (docs/imps.md).
+bool choose_corrected_gradient(const std::string& choice, CaseConfig& c) {
+  if (choice != "auto") return choice == "corrected";
+  const bool clusters = c.aggregate.has_value() && c.run.method == "imps";
+  if (clusters)
+    c.notes.push_back(
+        "pressure gradient: corrected (mps.pressure_gradient = \"auto\": the case has "
+        "coarse-aggregate clusters)");
+  return clusters;
+}
+
+/// `mps.viscous_stress`: "auto" takes the Laplacian form (3.8), exact for a constant viscosity,
+/// where every phase is Newtonian, and the projected pair form, div(2 mu D) also where the
+/// viscosity varies, for a yield-stress law: the Bingham Taylor-Couette cell is 16 % off the
+/// exact profile with (3.8) and 2.6 % with the projected form (docs/taylor_couette.md).
+ImpsParams::ViscousStress choose_viscous_stress(const std::string& choice, CaseConfig& c) {
+  if (choice == "laplacian") return ImpsParams::ViscousStress::Laplacian;
+  if (choice == "symmetric") return ImpsParams::ViscousStress::Symmetric;
+  if (choice == "projected") return ImpsParams::ViscousStress::Projected;
+  bool constant = true;
+  for (const auto& m : c.materials())
+    constant = constant && std::holds_alternative<Newtonian>(m.rheology);
+  if (c.run.method == "imps")
+    c.notes.push_back(fmt::format(
+        "viscous term: {} (mps.viscous_stress = \"auto\": {})",
+        constant ? "laplacian" : "projected",
+        constant ? "a constant viscosity" : "a viscosity that varies with the shear rate"));
+  return constant ? ImpsParams::ViscousStress::Laplacian : ImpsParams::ViscousStress::Projected;
+}
+
+/// `mps.no_slip_ghosts`: "auto" takes implicit ghosts where the stiffest phase at rest has a
+/// viscous number mu dt / (rho l0^2) above ImpsParams::kLaggedGhostLimit, where the lagged ones
+/// feed back the last step's slip and grow (docs/imps.md, "The no-slip ghosts"), and says so in
+/// the log; lagged ghosts asked for above the limit get a warning. Where the fixed walls slip
+/// (`wall.slip`) only the moving walls are no-slip, and "auto" keeps the lagged ghosts, whose
+/// matrix is symmetric (conjugate gradients): the pipe's piston runs stably with them.
+ImpsParams::NoSlipGhosts choose_no_slip_ghosts(const std::string& choice, CaseConfig& c) {
+  double stiffest = 0.0;
+  for (const auto& m : c.materials())
+    stiffest = std::max(stiffest, rest_viscosity(m.rheology) * c.run.time_step /
+                                      (m.density * c.run.spacing * c.run.spacing));
+  const bool above = stiffest > ImpsParams::kLaggedGhostLimit;
+  if (c.run.method != "imps") return ImpsParams::NoSlipGhosts::Lagged;
+  if (choice == "auto" && c.wall.active()) {  // only the moving walls are no-slip
+    c.notes.push_back(
+        "no-slip ghosts: lagged (mps.no_slip_ghosts = \"auto\": the fixed walls slip, by "
+        "wall.slip; only moving walls take ghost velocities)");
+    return ImpsParams::NoSlipGhosts::Lagged;
+  }
+  if (choice == "implicit") return ImpsParams::NoSlipGhosts::Implicit;
+  if (choice == "lagged") {
+    if (above)
+      c.warnings.push_back(fmt::format(
+          "mps.no_slip_ghosts = \"lagged\": the viscous number mu dt / (rho l0^2) of the material "
+          "at rest is {:.3g}, above {:g}, where lagged ghosts let a fluid at rest slide along its "
+          "no-slip walls in a growing mode; \"implicit\" holds it (docs/imps.md)",
+          stiffest, ImpsParams::kLaggedGhostLimit));
+    return ImpsParams::NoSlipGhosts::Lagged;
+  }
+  c.notes.push_back(fmt::format(
+      "no-slip ghosts: {} (mps.no_slip_ghosts = \"auto\": the viscous number mu dt / (rho l0^2) of "
+      "the material at rest is {:.3g}, {} {:g})",
+      above ? "implicit" : "lagged", stiffest, above ? "above" : "at most",
+      ImpsParams::kLaggedGhostLimit));
+  return above ? ImpsParams::NoSlipGhosts::Implicit : ImpsParams::NoSlipGhosts::Lagged;
+}
+
 }  // namespace
 
 CaseContext context(const CaseConfig& c) {
@@ -144,6 +205,13 @@ CaseConfig read_case(CaseReader& reader) {
                      "aggregate upwards (docs/dpmp.md); use run.method = \"imps\"");
   c.wall = read_wall_slip(reader);
   c.mps = read_mps(reader);
+  c.mps.corrected_pressure_gradient = choose_corrected_gradient(
+      reader.choice("mps.pressure_gradient", "auto", {"auto", "standard", "corrected"}), c);
+  c.mps.viscous_stress = choose_viscous_stress(
+      reader.choice("mps.viscous_stress", "auto", {"auto", "laplacian", "symmetric", "projected"}),
+      c);
+  c.mps.no_slip_ghosts = choose_no_slip_ghosts(
+      reader.choice("mps.no_slip_ghosts", "auto", {"auto", "lagged", "implicit"}), c);
   c.sph = read_sph(reader);
   // Implicit ghosts make the I-MPS viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
   // WCSPH's implicit viscosity is symmetric (implicit_viscous_step.hpp).
@@ -170,7 +238,8 @@ CaseConfig read_case(CaseReader& reader) {
                                        Limits::above_up_to(0.0, 1.0), "");
   c.pressure_solver = read_solver(reader, "solver.pressure", "bicgstab");
   c.geometry = read_geometry(reader, context(c), c.geometry_kind);
-  c.warnings = reader.finish();
+  const auto ignored = reader.finish();
+  c.warnings.insert(c.warnings.begin(), ignored.begin(), ignored.end());
   if (c.aggregate)
     c.warnings.insert(c.warnings.end(), c.aggregate->warnings.begin(), c.aggregate->warnings.end());
   if (c.aggregate && !c.geometry->places_aggregate())

@@ -35,6 +35,8 @@ struct CaseConfig {
   /// Keys of a law or geometry other than the chosen one, ignored: logged and listed in
   /// summary.json `warnings`.
   std::vector<std::string> warnings;
+  /// Choices the program made from the case (a setting left to "auto"): logged.
+  std::vector<std::string> notes;
 
   /// The phases by index (Particles::material): the material, then the aggregate if any.
   std::vector<Material> materials() const {

@@ -120,6 +120,7 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
     out.log(fmt::format("{} | {} clusters of {} elementary particles",
                         config.aggregate->description, p.bodies.size(), members));
   }
+  for (const auto& n : config.notes) out.log(n);
 
   const RunSchedule schedule(config.run, solver.adaptive());
   auto view = [&] {

@@ -1,6 +1,6 @@
 // The hydrostatic column of cases/verification/hydrostatic_column.toml (issue: I-MPS part 1),
 // in 2D and 3D: the bottom pressure within 2 % of rho g (H - l0/2) after settling, and no
-// particle drifting more than 0.1 spacing in 2 s.
+// particle drifting more than 0.1 spacing in 2 s; and the no-slip ghosts that hold a stiff one.
 
 #include <gtest/gtest.h>
 
@@ -53,6 +53,35 @@ TEST(HydrostaticColumn, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(a["bottom_pressure_pa"].get<double>(), b["bottom_pressure_pa"].get<double>());
   EXPECT_EQ(a["max_drift_m"].get<double>(), b["max_drift_m"].get<double>());
   EXPECT_EQ(testing::slurp(one / "run/timeseries.csv"), testing::slurp(two / "run/timeseries.csv"));
+}
+
+// A stiff viscous column (1200 Pa s at 4 mm and 1 ms: mu dt / (rho l0^2) = 36) on no-slip walls.
+// With lagged ghosts it slides along its side walls in a growing rotation and a particle leaves
+// the box at t = 0.28 s; "auto" takes the implicit ghosts, says so, and holds it at rest.
+constexpr const char* kStiffColumn =
+    "--set run.spacing=0.004 --set run.time_step=0.001 --set column.width=0.1 "
+    "--set column.height=0.1 --set material.plastic_viscosity=1200";
+
+TEST(HydrostaticColumn, AStiffViscousColumnIsHeldByTheImplicitGhostsThatAutoChooses) {
+  ScratchDir scratch("stiff_column");
+  const auto summary = run_column(std::string(kStiffColumn) + " --set run.end_time=0.5", scratch);
+  EXPECT_EQ(summary["status"], "finished");
+  EXPECT_LT(summary["max_drift_spacings"].get<double>(), 0.05);
+  const double p = summary["bottom_pressure_pa"];
+  EXPECT_NEAR(p / summary["theory"]["bottom_pressure_pa"].get<double>(), 1.0, 0.02);
+  EXPECT_NE(testing::slurp(scratch / "run/log.txt").find("no-slip ghosts: implicit"),
+            std::string::npos);
+}
+
+TEST(HydrostaticColumn, LaggedGhostsAboveTheirLimitAreWarnedOf) {
+  ScratchDir scratch("stiff_column_lagged");
+  const auto summary = run_column(
+      std::string(kStiffColumn) + " --set run.end_time=0.01 --set mps.no_slip_ghosts=lagged",
+      scratch);
+  bool warned = false;
+  for (const auto& w : summary["warnings"])
+    warned |= w.get<std::string>().find("mps.no_slip_ghosts") != std::string::npos;
+  EXPECT_TRUE(warned) << summary["warnings"].dump();
 }
 
 }  // namespace

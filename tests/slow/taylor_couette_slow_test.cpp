@@ -66,5 +66,24 @@ TEST(TaylorCouetteSlow, BinghamAtFiveMillimetres) {
               1.0, 0.02);
 }
 
+// The thesis's cell with a Bingham fluid and nothing else set but the law: the program chooses
+// the projected viscous form and the implicit no-slip ghosts itself (mps.viscous_stress and
+// mps.no_slip_ghosts "auto") and says so in the log. At beta = 1000 s the ideal and the
+// regularized solutions differ by well under 1 %: measured 3.26 % from the ideal profile, the
+// yield radius 0.1075 m against 0.1061 m (within one 5 mm bin).
+TEST(TaylorCouetteSlow, ThesisCellAsBinghamGetsTheVerifiedViscousFormByItself) {
+  testing::ScratchDir scratch("tc_thesis_bingham");
+  const auto s = run_case("cases/thesis/taylor_couette.toml",
+                          "--set material.rheology=bingham --set material.yield_stress=100 "
+                          "--set material.regularization=1000",
+                          scratch);
+  EXPECT_LT(s["velocity_profile_rel_l2_error"].get<double>(), 0.05);
+  EXPECT_NEAR(s["yield_radius_m"].get<double>(), s["theory"]["yield_radius_m"].get<double>(),
+              0.005);
+  const auto log = testing::slurp(scratch / "run/log.txt");
+  EXPECT_NE(log.find("viscous term: projected"), std::string::npos);
+  EXPECT_NE(log.find("no-slip ghosts: implicit"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace freshflow

@@ -31,6 +31,13 @@ inline double plastic_viscosity(const Rheology& law) {
   return std::visit([](const auto& l) { return l.plastic_viscosity(); }, law);
 }
 
+/// The viscosity of a law at rest (zero shear rate, unloaded, no shearing time): the stiffest a
+/// viscosity solve meets. Newtonian mu; Bingham's plateau mu_b + tau_b beta of (3.17); VGM's
+/// pre-yield branch C_w1 / gamma_dot_f of (3.18) at zero normal stress.
+inline double rest_viscosity(const Rheology& law) {
+  return effective_viscosity(law, RheologyPoint{});
+}
+
 /// The stress below which a material at rest stays at rest, unloaded: Bingham's tau_b, VGM's
 /// tau_f at zero normal stress (C_w1), none for a Newtonian fluid. Scales the L-flow's stop
 /// threshold and sets the theories' yield stress.
