@@ -47,8 +47,9 @@ ImpsParams read_mps(CaseReader& r) {
                           ? ImpsParams::Source::Mixed
                           : ImpsParams::Source::Density;
   p.pressure_predictor = r.boolean("mps.pressure_predictor", p.pressure_predictor);
-  p.density_relaxation =
-      r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
+  if (!r.has("mps.density_relaxation_time"))  // else read_case sets gamma from it
+    p.density_relaxation =
+        r.real("mps.density_relaxation", p.density_relaxation, Limits::between(0.0, 1.0), "");
   p.clamp_negative_pressure = r.boolean("mps.clamp_negative_pressure", p.clamp_negative_pressure);
   p.rigid_projections =
       static_cast<int>(r.integer("mps.rigid_projections", p.rigid_projections, 1, 50));
@@ -166,8 +167,10 @@ ImpsParams::NoSlipGhosts choose_no_slip_ghosts(const std::string& choice, CaseCo
       c.warnings.push_back(fmt::format(
           "mps.no_slip_ghosts = \"lagged\": the viscous number mu dt / (rho l0^2) of the material "
           "at rest is {:.3g}, above {:g}, where lagged ghosts let a fluid at rest slide along its "
-          "no-slip walls in a growing mode; \"implicit\" holds it (docs/imps.md)",
-          stiffest, ImpsParams::kLaggedGhostLimit));
+          "no-slip walls in a growing mode; they hold it up to run.time_step = {:.3g} s, and "
+          "\"implicit\" at this step (docs/imps.md)",
+          stiffest, ImpsParams::kLaggedGhostLimit,
+          c.run.time_step * ImpsParams::kLaggedGhostLimit / stiffest));
     return ImpsParams::NoSlipGhosts::Lagged;
   }
   c.notes.push_back(fmt::format(
@@ -205,6 +208,14 @@ CaseConfig read_case(CaseReader& reader) {
                      "aggregate upwards (docs/dpmp.md); use run.method = \"imps\"");
   c.wall = read_wall_slip(reader);
   c.mps = read_mps(reader);
+  if (reader.has("mps.density_relaxation_time")) {
+    if (reader.has("mps.density_relaxation"))
+      throw InputError("mps.density_relaxation_time",
+                       "give it or mps.density_relaxation, not both: it sets gamma = "
+                       "min(1, run.time_step / it)");
+    const double tau = reader.real("mps.density_relaxation_time", Limits::positive(), "s");
+    c.mps.density_relaxation = std::min(1.0, c.run.time_step / tau);
+  }
   c.mps.corrected_pressure_gradient = choose_corrected_gradient(
       reader.choice("mps.pressure_gradient", "auto", {"auto", "standard", "corrected"}), c);
   c.mps.viscous_stress = choose_viscous_stress(

@@ -108,6 +108,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"real_for_integer", "run.dimension=2.5", "run.dimension"},
         BadCase{"number_for_boolean", "mps.clamp_negative_pressure=1",
                 "mps.clamp_negative_pressure"},
+        BadCase{"relaxation_and_its_time",
+                std::string(kGoodCase) +
+                    "[mps]\ndensity_relaxation = 0.5\ndensity_relaxation_time = 0.002\n",
+                "mps.density_relaxation_time"},
+        BadCase{"zero_relaxation_time", "mps.density_relaxation_time=0",
+                "mps.density_relaxation_time"},
         BadCase{"zero_output_interval", "run.output_interval=0", "run.output_interval"},
         BadCase{"threshold_above_one", "run.surface_threshold=1.5", "run.surface_threshold"},
         BadCase{"laplacian_radius_too_large", "mps.laplacian_radius=9", "mps.laplacian_radius"},

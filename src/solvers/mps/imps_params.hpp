@@ -25,7 +25,10 @@ struct ImpsParams {
   /// as before. Without it the viscosity solve sees u^n alone and gravity follows it (the
   /// usual splitting, body forces then viscosity, with the two swapped).
   bool pressure_predictor = true;
-  /// gamma: the share of the number-density error removed per step.
+  /// gamma: the share of the number-density error removed per step (`mps.density_relaxation`),
+  /// or min(1, dt / tau) from a relaxation time (`mps.density_relaxation_time`, tau in s), which
+  /// removes the same share per unit of time whatever the step (docs/lflow.md, "How much the
+  /// time step moves these numbers").
   double density_relaxation = 1.0;
   /// Set negative pressures to zero before the gradient (the usual MPS guard against tensile
   /// instability, Koshizuka & Oka 1996).
