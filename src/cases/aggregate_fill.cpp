@@ -94,7 +94,7 @@ template <int D>
 std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
                                               const aggregate::AggregateParams& params,
                                               double aggregate_density, double spacing,
-                                              std::vector<ZoneSet<D>> zones) {
+                                              std::optional<std::vector<ZoneSet<D>>> zones) {
   auto& particles = built.particles;
   std::vector<std::size_t> fluid;
   std::vector<Vec<D>> points;
@@ -112,18 +112,20 @@ std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
       particles.body[fluid[k]] = packing.body[k];
     }
   attach_bodies(particles, aggregate_density * std::pow(spacing, D));
-  if (zones.empty())
-    zones.push_back({"segregation_degree_thirds",
-                     {"sd_bottom", "sd_middle", "sd_top"},
-                     height_thirds<D>(bottom, top, height_band<D>(bottom, top))});
-  return std::make_unique<AggregateProbe<D>>(packing, std::move(zones), spacing);
+  if (!zones)
+    zones = std::vector<ZoneSet<D>>{{"segregation_degree_thirds",
+                                     {"sd_bottom", "sd_middle", "sd_top"},
+                                     height_thirds<D>(bottom, top, height_band<D>(bottom, top))}};
+  return std::make_unique<AggregateProbe<D>>(packing, std::move(*zones), spacing);
 }
 
 template std::unique_ptr<Probe<2>> fill_with_aggregate(CaseParticles<2>&,
                                                        const aggregate::AggregateParams&, double,
-                                                       double, std::vector<ZoneSet<2>>);
+                                                       double,
+                                                       std::optional<std::vector<ZoneSet<2>>>);
 template std::unique_ptr<Probe<3>> fill_with_aggregate(CaseParticles<3>&,
                                                        const aggregate::AggregateParams&, double,
-                                                       double, std::vector<ZoneSet<3>>);
+                                                       double,
+                                                       std::optional<std::vector<ZoneSet<3>>>);
 
 }  // namespace freshflow

@@ -10,6 +10,7 @@
 // size class's segregation velocity over time (segregation_velocity.hpp).
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "aggregate/aggregate_params.hpp"
@@ -21,11 +22,10 @@ namespace freshflow {
 
 /// Fills every fluid particle of `built` with aggregate by `params`; members get the density
 /// `aggregate_density` (kg/m3) times l0^d as mass. Returns the packing's probe, which measures
-/// SD in `zones` (none given: the fill's thirds in height).
+/// SD in `zones` (not given: the fill's thirds in height; an empty list: none).
 template <int D>
-std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
-                                              const aggregate::AggregateParams& params,
-                                              double aggregate_density, double spacing,
-                                              std::vector<ZoneSet<D>> zones = {});
+std::unique_ptr<Probe<D>> fill_with_aggregate(
+    CaseParticles<D>& built, const aggregate::AggregateParams& params, double aggregate_density,
+    double spacing, std::optional<std::vector<ZoneSet<D>>> zones = std::nullopt);
 
 }  // namespace freshflow

@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "cases/aggregate_fill.hpp"
 #include "cases/pipe/pipe.hpp"
 #include "cases/registry.hpp"
 #include "cases/spans.hpp"
@@ -12,14 +15,18 @@ namespace freshflow {
 namespace {
 
 /// The exact theory's description of the simulated pipe: the law's plastic viscosity and
-/// unloaded yield stress, the wall's slip law.
+/// unloaded yield stress (with aggregate, the mortar's), the wall's slip law, and the density of
+/// the concrete (with aggregate, the mixture's at the target volume fraction).
 template <int D>
 PipeCell pipe_cell(const PipeParams& p, const CaseContext& c) {
   PipeCell cell;
   cell.dimension = D;
   cell.radius = simulated_pipe_radius<D>(p, c.run.spacing);
   cell.fill_length = p.fill_length;
+  // rho g L is most of the piston's pressure: with aggregate the mixture's mean density
   cell.density = c.material.density;
+  if (c.aggregate_fill && c.aggregate)
+    cell.density += c.aggregate_fill->volume_fraction * (c.aggregate->density - c.material.density);
   cell.gravity = c.run.gravity;
   cell.piston_speed = p.piston_speed();
   cell.plastic_viscosity = plastic_viscosity(c.material.rheology);
@@ -36,12 +43,19 @@ class Pipe final : public DimensionalGeometry<Pipe> {
 
   /// L of (3.31): the fill's length.
   double characteristic_length() const override { return p_.fill_length; }
+  /// The concrete column: the mortar filled with aggregate when the case asks for it.
+  bool places_aggregate() const override { return true; }
 
   template <int D>
   BuiltGeometry<D> build_in(const CaseContext& c) const {
     BuiltGeometry<D> built;
     built.particles = build_pipe<D>(p_, c.run.end_time, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_pipe_probe<D>(p_, PipeTheory(pipe_cell<D>(p_, c))));
+    if (c.aggregate_fill)
+      // no SD zones: fixed boxes would not follow the rising column
+      built.probes.push_back(fill_with_aggregate<D>(built.particles, *c.aggregate_fill,
+                                                    c.aggregate->density, c.run.spacing,
+                                                    std::vector<ZoneSet<D>>{}));
     return built;
   }
 
@@ -82,6 +96,18 @@ std::unique_ptr<const Geometry> read_pipe(io::CaseReader& r, const CaseContext& 
       throw InputError("pipe.probe_heights",
                        fmt::format("{:g} m is not inside the fill (pipe.fill_length = {:g} m)", h,
                                    p.fill_length));
+  if (c.aggregate_fill) {  // the largest aggregate a third of the pipe across, within the fill
+    const double largest = c.aggregate_fill->size_classes_m.back()[1];
+    const double limit = std::min(p.diameter / 3.0, p.fill_length);
+    if (largest > limit)
+      throw InputError(
+          "aggregate.size_classes_m",
+          fmt::format("the largest aggregate, {:g} m, is more than {} ({:g} m): "
+                      "it would block the pipe",
+                      largest,
+                      limit < p.fill_length ? "a third of pipe.diameter" : "pipe.fill_length",
+                      limit));
+  }
   if (c.wall.law == WallSlip::Law::Free)
     throw InputError("wall.slip",
                      "\"free\" (frictionless) has no pipe theory (nothing resists the plug): "
