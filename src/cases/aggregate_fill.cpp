@@ -94,7 +94,8 @@ template <int D>
 std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
                                               const aggregate::AggregateParams& params,
                                               double aggregate_density, double spacing,
-                                              std::optional<std::vector<ZoneSet<D>>> zones) {
+                                              std::optional<std::vector<ZoneSet<D>>> zones,
+                                              std::vector<int>* body_classes) {
   auto& particles = built.particles;
   std::vector<std::size_t> fluid;
   std::vector<Vec<D>> points;
@@ -112,6 +113,8 @@ std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
       particles.body[fluid[k]] = packing.body[k];
     }
   attach_bodies(particles, aggregate_density * std::pow(spacing, D));
+  if (body_classes)
+    for (const auto& c : packing.clusters) body_classes->push_back(c.size_class);
   if (!zones)
     zones = std::vector<ZoneSet<D>>{{"segregation_degree_thirds",
                                      {"sd_bottom", "sd_middle", "sd_top"},
@@ -122,10 +125,12 @@ std::unique_ptr<Probe<D>> fill_with_aggregate(CaseParticles<D>& built,
 template std::unique_ptr<Probe<2>> fill_with_aggregate(CaseParticles<2>&,
                                                        const aggregate::AggregateParams&, double,
                                                        double,
-                                                       std::optional<std::vector<ZoneSet<2>>>);
+                                                       std::optional<std::vector<ZoneSet<2>>>,
+                                                       std::vector<int>*);
 template std::unique_ptr<Probe<3>> fill_with_aggregate(CaseParticles<3>&,
                                                        const aggregate::AggregateParams&, double,
                                                        double,
-                                                       std::optional<std::vector<ZoneSet<3>>>);
+                                                       std::optional<std::vector<ZoneSet<3>>>,
+                                                       std::vector<int>*);
 
 }  // namespace freshflow

@@ -22,10 +22,12 @@ namespace freshflow {
 
 /// Fills every fluid particle of `built` with aggregate by `params`; members get the density
 /// `aggregate_density` (kg/m3) times l0^d as mass. Returns the packing's probe, which measures
-/// SD in `zones` (not given: the fill's thirds in height; an empty list: none).
+/// SD in `zones` (not given: the fill's thirds in height; an empty list: none). `body_classes`,
+/// where given, receives each body's size class (index into params.size_classes_m).
 template <int D>
 std::unique_ptr<Probe<D>> fill_with_aggregate(
     CaseParticles<D>& built, const aggregate::AggregateParams& params, double aggregate_density,
-    double spacing, std::optional<std::vector<ZoneSet<D>>> zones = std::nullopt);
+    double spacing, std::optional<std::vector<ZoneSet<D>>> zones = std::nullopt,
+    std::vector<int>* body_classes = nullptr);
 
 }  // namespace freshflow

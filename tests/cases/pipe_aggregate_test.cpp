@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "support/cli.hpp"
+#include "support/timeseries.hpp"
 
 namespace freshflow {
 namespace {
@@ -53,6 +54,21 @@ TEST(PipeWithAggregate, PumpsTheMixtureAgainstTheTheoryOfItsMeanDensity) {
   EXPECT_NEAR(rel("piston_pressure_pa"), 0.0, 0.03);
   EXPECT_NEAR(rel("slip_velocity_m_s"), 0.0, 0.03);
   EXPECT_NEAR(rel("wall_shear_stress_pa"), 0.0, 0.05);
+  // The migration measures: the inner and outer halves hold ten lattice columns each, so at
+  // the start their mean fraction is the column's; the wall layer is a whole number of bins.
+  const auto csv = scratch / "run" / "timeseries.csv";
+  const double inner = testing::read_series(csv, "ca_fraction_inner").front().second;
+  const double outer = testing::read_series(csv, "ca_fraction_outer").front().second;
+  EXPECT_NEAR(0.5 * (inner + outer), s["ca_volume_fraction_achieved"].get<double>(), 1e-9);
+  const auto text = testing::slurp(csv);
+  const auto header = text.substr(0, text.find('\n'));
+  for (const char* column :
+       {"ca_fraction_upper", "ca_fraction_lower", "ca_mean_radius_class1_m",
+        "ca_mean_radius_class2_m", "ca_mean_radius_class3_m", "wall_layer_thickness_m"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  const double layer = s["wall_layer_thickness_m"].get<double>();
+  EXPECT_GE(layer, 0.0);
+  EXPECT_LT(layer, 0.05);
 }
 
 TEST(PipeWithAggregate, AnAggregateOverAThirdOfThePipeIsRefusedNamingTheKey) {

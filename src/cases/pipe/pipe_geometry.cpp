@@ -7,6 +7,7 @@
 
 #include "cases/aggregate_fill.hpp"
 #include "cases/pipe/pipe.hpp"
+#include "cases/pipe/pipe_migration.hpp"
 #include "cases/registry.hpp"
 #include "cases/spans.hpp"
 #include "core/errors.hpp"
@@ -51,11 +52,16 @@ class Pipe final : public DimensionalGeometry<Pipe> {
     BuiltGeometry<D> built;
     built.particles = build_pipe<D>(p_, c.run.end_time, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_pipe_probe<D>(p_, PipeTheory(pipe_cell<D>(p_, c))));
-    if (c.aggregate_fill)
-      // no SD zones: fixed boxes would not follow the rising column
+    if (c.aggregate_fill) {
+      // no SD zones: fixed boxes would not follow the rising column; its own migration probe
+      std::vector<int> classes;
       built.probes.push_back(fill_with_aggregate<D>(built.particles, *c.aggregate_fill,
                                                     c.aggregate->density, c.run.spacing,
-                                                    std::vector<ZoneSet<D>>{}));
+                                                    std::vector<ZoneSet<D>>{}, &classes));
+      built.probes.push_back(make_pipe_migration_probe<D>(
+          simulated_pipe_radius<D>(p_, c.run.spacing), std::move(classes),
+          static_cast<int>(c.aggregate_fill->size_classes_m.size()), c.run.spacing));
+    }
     return built;
   }
 
