@@ -31,6 +31,19 @@ TEST(PipeSlow, No1AtTwoMillimetres) {
   EXPECT_TRUE(s["steady"].get<bool>());
 }
 
+// No.1 as two phases (DPMP): the thesis's 2684 elementary particles of aggregate within 1 %,
+// the piston pressure within 3 % of the thesis's theory, the slip velocity within 3 % of the
+// exact one (measured +0.5 % and +0.2 %; the wall shear stress, +6.3 %, is not yet within the
+// 5 % asked: docs/pipe.md).
+TEST(PipeSlow, No1AsTwoPhasesAtTwoMillimetres) {
+  testing::ScratchDir scratch("pipe_no1_dpmp_2mm");
+  const auto s = run_pipe("cases/thesis/pipe_no1_dpmp.toml", "--threads 2", scratch);
+  EXPECT_NEAR(s["ca_volume_fraction_achieved"].get<double>() * 7500.0 / 2684.0, 1.0, 0.01);
+  EXPECT_NEAR(s["piston_pressure_pa"].get<double>() / 9400.0, 1.0, 0.03);
+  EXPECT_NEAR(rel(s, "slip_velocity_m_s"), 0.0, 0.03);
+  EXPECT_TRUE(s["steady"].get<bool>());
+}
+
 TEST(PipeSlow, HalfTheFlowByShear) {
   testing::ScratchDir scratch("pipe_half_shear");
   const auto s = run_pipe("cases/verification/pipe_half_shear.toml", "", scratch);
