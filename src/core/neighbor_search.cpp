@@ -1,6 +1,7 @@
 #include "core/neighbor_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -42,37 +43,41 @@ std::size_t NeighborSearch<D>::sort_key(const Vec<D>& x) const {
   return linear;
 }
 
+/// Appends to `wide` the particles within the radius of x_i (i itself left out), in cell order,
+/// and to `near` (when given) those within the near radius, in the same order. The cells
+/// lo[0]..hi[0] of one row are consecutive, and so are their particles in the sorted arrays:
+/// each row of cells is one contiguous run of candidates. Every candidate is written and the
+/// end of a list moves on only for a neighbour, so the test is arithmetic, not a branch (about
+/// half of the candidates are neighbours: a branch on it is mispredicted half the time).
 template <int D>
-template <class Visit>
-void NeighborSearch<D>::visit_candidates(const std::vector<Vec<D>>& positions, std::size_t i,
-                                         Visit&& visit) const {
+void NeighborSearch<D>::collect(const std::vector<Vec<D>>& positions, std::size_t i,
+                                std::vector<std::int32_t>& wide,
+                                std::vector<std::int32_t>* near) const {
   const Vec<D>& xi = positions[i];
   IVec<D> c;
   for (int a = 0; a < D; ++a)
     c[a] = std::clamp(static_cast<int>(std::floor((xi[a] - domain_.lo[a]) / cell_size_)), 0,
                       cells_[a] - 1);
-  const double r2 = radius_ * radius_;
   IVec<D> lo, hi;
   for (int a = 0; a < D; ++a) {
     lo[a] = std::max(c[a] - kCellsPerRadius, 0);
     hi[a] = std::min(c[a] + kCellsPerRadius, cells_[a] - 1);
   }
-  // The cells lo[0]..hi[0] of one row are consecutive, and so are their particles in the
-  // sorted arrays: each row of cells is one contiguous run of candidates.
+  constexpr int kRows = D == 2 ? 2 * kCellsPerRadius + 1
+                               : (2 * kCellsPerRadius + 1) * (2 * kCellsPerRadius + 1);
+  std::array<std::int32_t, kRows> first{}, last{};
+  int rows = 0;
+  std::size_t candidates = 0;
   IVec<D> k = lo;
   while (true) {
     std::size_t row = 0;
     for (int a = D - 1; a >= 1; --a)
       row = row * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(k[a]);
     row *= static_cast<std::size_t>(cells_[0]);
-    const auto last = cell_start_[row + static_cast<std::size_t>(hi[0]) + 1];
-    for (auto s = cell_start_[row + static_cast<std::size_t>(lo[0])]; s < last; ++s) {
-      const double d2 = (sorted_position_[static_cast<std::size_t>(s)] - xi).squaredNorm();
-      if (d2 < r2) {
-        const auto j = static_cast<std::size_t>(cell_particles_[static_cast<std::size_t>(s)]);
-        if (j != i) visit(j, d2);
-      }
-    }
+    first[rows] = cell_start_[row + static_cast<std::size_t>(lo[0])];
+    last[rows] = cell_start_[row + static_cast<std::size_t>(hi[0]) + 1];
+    candidates += static_cast<std::size_t>(last[rows] - first[rows]);
+    ++rows;
     int a = 1;
     while (a < D && ++k[a] > hi[a]) {
       k[a] = lo[a];
@@ -80,6 +85,32 @@ void NeighborSearch<D>::visit_candidates(const std::vector<Vec<D>>& positions, s
     }
     if (a == D) break;
   }
+  const std::size_t wide_base = wide.size();
+  wide.resize(wide_base + candidates);
+  std::int32_t* w = wide.data() + wide_base;
+  std::int32_t* m = nullptr;
+  std::size_t near_base = 0;
+  if (near) {
+    near_base = near->size();
+    near->resize(near_base + candidates);
+    m = near->data() + near_base;
+  }
+  const double r2 = radius_ * radius_;
+  const double near2 = near_radius_ * near_radius_;
+  const auto self = static_cast<std::int32_t>(i);
+  for (int r = 0; r < rows; ++r)
+    for (auto s = first[r]; s < last[r]; ++s) {
+      const double d2 = (sorted_position_[static_cast<std::size_t>(s)] - xi).squaredNorm();
+      const std::int32_t j = cell_particles_[static_cast<std::size_t>(s)];
+      *w = j;
+      w += (d2 < r2) & (j != self);
+      if (m) {
+        *m = j;
+        m += (d2 < near2) & (j != self);
+      }
+    }
+  wide.resize(static_cast<std::size_t>(w - wide.data()));
+  if (near) near->resize(static_cast<std::size_t>(m - near->data()));
 }
 
 template <int D>
@@ -123,7 +154,6 @@ std::optional<std::size_t> NeighborSearch<D>::build(
   constexpr std::size_t block_size = BlockedList::kBlockSize;
   const std::size_t blocks = (n + block_size - 1) / block_size;
   const bool near = near_radius_ > 0.0;
-  const double near2 = near_radius_ * near_radius_;
   for (auto* list : {&wide_, &near_}) {
     list->start.assign(n, 0);
     list->blocks.resize(near || list == &wide_ ? blocks : 0);
@@ -136,10 +166,7 @@ std::optional<std::size_t> NeighborSearch<D>::build(
       wide_.start[i] = static_cast<std::uint32_t>(wide.size());
       if (near) near_.start[i] = static_cast<std::uint32_t>(near_.blocks[b].size());
       if (!needs_neighbors[i]) continue;
-      visit_candidates(positions, i, [&](std::size_t j, double d2) {
-        wide.push_back(static_cast<std::int32_t>(j));
-        if (near && d2 < near2) near_.blocks[b].push_back(static_cast<std::int32_t>(j));
-      });
+      collect(positions, i, wide, near ? &near_.blocks[b] : nullptr);
     }
   });
   return std::nullopt;

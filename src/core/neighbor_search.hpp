@@ -84,8 +84,8 @@ class NeighborSearch {
     }
     std::size_t size() const;
   };
-  template <class Visit>
-  void visit_candidates(const std::vector<Vec<D>>& positions, std::size_t i, Visit&& visit) const;
+  void collect(const std::vector<Vec<D>>& positions, std::size_t i, std::vector<std::int32_t>& wide,
+               std::vector<std::int32_t>* near) const;
   void sort_into_cells(const std::vector<Vec<D>>& positions);
 
   static constexpr int kCellsPerRadius = 2;

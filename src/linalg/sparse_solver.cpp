@@ -3,6 +3,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include "linalg/amg_solver.hpp"
+#include "linalg/bicgstab.hpp"
 #include "linalg/stacked_solver.hpp"
 
 namespace freshflow::linalg {
@@ -57,12 +58,13 @@ SolveReport solve_keeping(const SparseMatrix& a, const Vector& b, Vector& x,
     x.setZero();
     return {0, 0.0, true};
   }
-  // Jacobi or none: conjugate gradients written here, parallel throughout
-  // (stacked_solver.hpp); BiCGSTAB stays Eigen's (docs/performance.md, "Tried").
-  if (params.method == KrylovMethod::ConjugateGradient &&
-      (params.preconditioner == Preconditioner::Jacobi ||
-       params.preconditioner == Preconditioner::None))
-    return blocked_conjugate_gradients(a, b.data(), x.data(), 1, params);
+  // Jacobi or none: the Krylov solvers written here, parallel in their passes: conjugate
+  // gradients (stacked_solver.hpp), BiCGSTAB with Eigen's arithmetic (bicgstab.hpp).
+  if (params.preconditioner == Preconditioner::Jacobi ||
+      params.preconditioner == Preconditioner::None)
+    return params.method == KrylovMethod::ConjugateGradient
+               ? blocked_conjugate_gradients(a, b.data(), x.data(), 1, params)
+               : jacobi_bicgstab(a, b, x, params);
   return params.method == KrylovMethod::ConjugateGradient
              ? with_preconditioner<Cg>(a, b, x, params, amg)
              : with_preconditioner<BiCg>(a, b, x, params, amg);

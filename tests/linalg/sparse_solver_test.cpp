@@ -165,6 +165,55 @@ TEST(SparseSolver, JacobiCgIsEigensAnswerWithTheSameBitsOnAnyThreadCount) {
   EXPECT_LT((x - reference).norm() / reference.norm(), 1e-8);
 }
 
+TEST(SparseSolver, JacobiBiCgStabGivesEigensBitsOnAnyThreadCount) {
+  // Ours does Eigen's operations in Eigen's order (bicgstab.hpp): on the convection-diffusion
+  // operator of 6400 rows (32 000 entries, above the size where the passes run in parallel),
+  // from a nonzero guess, with Jacobi and with no preconditioner, the solution, the iterations
+  // and the residual are Eigen's to the last bit, on 1 and on 2 threads.
+  const int m = 80;
+  const SparseMatrix a = grid_operator(m, 20.0);
+  ASSERT_GT(a.nonZeros(), 20000);
+  Vector b(m * m), guess(m * m);
+  for (int k = 0; k < m * m; ++k) {
+    b[k] = std::sin(0.1 * k) + 1.0;
+    guess[k] = 0.01 * std::cos(0.3 * k);
+  }
+  for (auto pre : {Preconditioner::Jacobi, Preconditioner::None}) {
+    const SparseSolverParams p{KrylovMethod::BiCgStab, pre, 1e-10, 5000, true};
+    SolveReport ours;
+    const Vector x = same_on_one_and_two_threads([&] {
+      Vector solution = guess;
+      ours = solve(a, b, solution, p);
+      EXPECT_TRUE(ours.converged) << to_string(pre);
+      EXPECT_GT(ours.iterations, 20) << to_string(pre);
+      return solution;
+    });
+    Vector reference;
+    int iterations = 0;
+    double error = 0.0;
+    if (pre == Preconditioner::Jacobi) {
+      Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> eigen;
+      eigen.setTolerance(1e-10);
+      eigen.setMaxIterations(5000);
+      eigen.compute(a);
+      reference = eigen.solveWithGuess(b, guess);
+      iterations = static_cast<int>(eigen.iterations());
+      error = eigen.error();
+    } else {
+      Eigen::BiCGSTAB<SparseMatrix, Eigen::IdentityPreconditioner> eigen;
+      eigen.setTolerance(1e-10);
+      eigen.setMaxIterations(5000);
+      eigen.compute(a);
+      reference = eigen.solveWithGuess(b, guess);
+      iterations = static_cast<int>(eigen.iterations());
+      error = eigen.error();
+    }
+    EXPECT_EQ(ours.iterations, iterations) << to_string(pre);
+    EXPECT_EQ(ours.relative_residual, error) << to_string(pre);
+    for (int k = 0; k < m * m; ++k) ASSERT_EQ(x[k], reference[k]) << to_string(pre) << " row " << k;
+  }
+}
+
 // hypre's PCG takes its first step before it tests the residual: at most one iteration.
 TEST(SparseSolver, WarmStartFromTheSolutionNeedsNoIteration) {
   const SparseMatrix a = poisson(50);

@@ -1,0 +1,27 @@
+#pragma once
+// BiCGSTAB (van der Vorst 1992) with Jacobi or no preconditioner, for the nonsymmetric systems
+// of the pressure (dummy walls that share a source) and of the implicit no-slip ghosts.
+//
+// The floating-point operations are those of Eigen 3.4's BiCGSTAB, in the same order: the
+// recurrences, its restart when r0 . r falls below eps^2 |r0|^2, and each inner product left
+// to Eigen, whose vectorised reduction fixes the order of the additions. A solve therefore
+// gives the same bits as Eigen's, on which the verification runs were measured (the late front
+// of the water dam break moves by a spacing with the last bit of a solve: docs/performance.md).
+// What changes is where the work runs: Eigen does the vector updates on one thread beside its
+// parallel product; here the products and the updates (fused, three passes a step) run over
+// rows in parallel, each element computed by one thread, so the result does not depend on the
+// thread count. The five inner products a step stay serial: an order of addition split over
+// threads would change the bits.
+
+#include "linalg/sparse_solver.hpp"
+
+namespace freshflow::linalg {
+
+/// Solves A x = b from the guess in x to |b - A x| / |b| <= params.tolerance within
+/// params.max_iterations; params.preconditioner is Jacobi (1 / a_ii, 1 where a_ii is missing or
+/// zero, as Eigen's DiagonalPreconditioner) or None. b must not be zero (the caller returns
+/// x = 0 for it).
+SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
+                            const SparseSolverParams& params);
+
+}  // namespace freshflow::linalg
