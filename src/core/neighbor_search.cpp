@@ -43,16 +43,44 @@ std::size_t NeighborSearch<D>::sort_key(const Vec<D>& x) const {
   return linear;
 }
 
+/// Cuts the row of cells k (cells from..to along x) to those the sphere of the radius around
+/// x reaches: none when the row's nearest point is farther than the radius, else the cells
+/// within the sphere's half-chord at that distance. Every bound is widened by a relative 1e-9,
+/// so no neighbour is dropped: the lists are those of the whole rows. Used in 3D, where it
+/// takes the search from 29.6 to 25.8 ms a step on the column of 1e4 (one thread); in 2D the
+/// cut cost more than the candidates it saved (docs/performance.md).
+template <int D>
+void NeighborSearch<D>::cut_row(const Vec<D>& x, const IVec<D>& k, int& from, int& to) const {
+  const double slack = 1e-9 * cell_size_;
+  const double reach2 = radius_ * radius_ * (1.0 + 1e-9);
+  double across2 = 0.0;  // squared distance from x to the row, across its direction
+  for (int a = 1; a < D; ++a) {
+    const double low = domain_.lo[a] + k[a] * cell_size_ - slack;
+    const double high = domain_.lo[a] + (k[a] + 1) * cell_size_ + slack;
+    const double gap = std::max({0.0, low - x[a], x[a] - high});
+    across2 += gap * gap;
+  }
+  if (across2 >= reach2) {
+    to = from - 1;
+    return;
+  }
+  const double half_chord = std::sqrt(reach2 - across2) + slack;
+  from = std::max(from,
+                  static_cast<int>(std::floor((x[0] - half_chord - domain_.lo[0]) / cell_size_)));
+  to = std::min(to, static_cast<int>(std::floor((x[0] + half_chord - domain_.lo[0]) / cell_size_)));
+}
+
 /// Appends to `wide` the particles within the radius of x_i (i itself left out), in cell order,
 /// and to `near` (when given) those within the near radius, in the same order. The cells
 /// lo[0]..hi[0] of one row are consecutive, and so are their particles in the sorted arrays:
-/// each row of cells is one contiguous run of candidates. Every candidate is written and the
-/// end of a list moves on only for a neighbour, so the test is arithmetic, not a branch (about
-/// half of the candidates are neighbours: a branch on it is mispredicted half the time).
+/// each row of cells is one contiguous run of candidates. In 2D every candidate is written and
+/// the end of a list moves on only for a neighbour, so the test is arithmetic, not a branch
+/// (half of the 105 candidates are neighbours, in short runs: a branch on it is mispredicted
+/// often; 0.39 -> 0.18 ms a step for the 2D L-flow). In 3D, where a quarter of the candidates
+/// are neighbours in long runs, the branch is predicted and cheaper than the stores.
 template <int D>
 void NeighborSearch<D>::collect(const std::vector<Vec<D>>& positions, std::size_t i,
-                                std::vector<std::int32_t>& wide,
-                                std::vector<std::int32_t>* near) const {
+                                IndexList& wide, IndexList* near) const {
   const Vec<D>& xi = positions[i];
   IVec<D> c;
   for (int a = 0; a < D; ++a)
@@ -63,21 +91,25 @@ void NeighborSearch<D>::collect(const std::vector<Vec<D>>& positions, std::size_
     lo[a] = std::max(c[a] - kCellsPerRadius, 0);
     hi[a] = std::min(c[a] + kCellsPerRadius, cells_[a] - 1);
   }
-  constexpr int kRows = D == 2 ? 2 * kCellsPerRadius + 1
-                               : (2 * kCellsPerRadius + 1) * (2 * kCellsPerRadius + 1);
+  constexpr int kRows =
+      D == 2 ? 2 * kCellsPerRadius + 1 : (2 * kCellsPerRadius + 1) * (2 * kCellsPerRadius + 1);
   std::array<std::int32_t, kRows> first{}, last{};
   int rows = 0;
   std::size_t candidates = 0;
   IVec<D> k = lo;
   while (true) {
-    std::size_t row = 0;
-    for (int a = D - 1; a >= 1; --a)
-      row = row * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(k[a]);
-    row *= static_cast<std::size_t>(cells_[0]);
-    first[rows] = cell_start_[row + static_cast<std::size_t>(lo[0])];
-    last[rows] = cell_start_[row + static_cast<std::size_t>(hi[0]) + 1];
-    candidates += static_cast<std::size_t>(last[rows] - first[rows]);
-    ++rows;
+    int from = lo[0], to = hi[0];
+    if constexpr (D == 3) cut_row(xi, k, from, to);
+    if (from <= to) {
+      std::size_t row = 0;
+      for (int a = D - 1; a >= 1; --a)
+        row = row * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(k[a]);
+      row *= static_cast<std::size_t>(cells_[0]);
+      first[rows] = cell_start_[row + static_cast<std::size_t>(from)];
+      last[rows] = cell_start_[row + static_cast<std::size_t>(to) + 1];
+      candidates += static_cast<std::size_t>(last[rows] - first[rows]);
+      ++rows;
+    }
     int a = 1;
     while (a < D && ++k[a] > hi[a]) {
       k[a] = lo[a];
@@ -102,11 +134,18 @@ void NeighborSearch<D>::collect(const std::vector<Vec<D>>& positions, std::size_
     for (auto s = first[r]; s < last[r]; ++s) {
       const double d2 = (sorted_position_[static_cast<std::size_t>(s)] - xi).squaredNorm();
       const std::int32_t j = cell_particles_[static_cast<std::size_t>(s)];
-      *w = j;
-      w += (d2 < r2) & (j != self);
-      if (m) {
-        *m = j;
-        m += (d2 < near2) & (j != self);
+      if constexpr (D == 2) {
+        *w = j;
+        w += (d2 < r2) & (j != self);
+        if (m) {
+          *m = j;
+          m += (d2 < near2) & (j != self);
+        }
+      } else {
+        if (d2 < r2 && j != self) {
+          *w++ = j;
+          if (m && d2 < near2) *m++ = j;
+        }
       }
     }
   wide.resize(static_cast<std::size_t>(w - wide.data()));

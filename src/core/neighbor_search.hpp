@@ -14,7 +14,9 @@
 // instead of the 53 (290) of the wide list, and add up the same terms in the same order.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -29,6 +31,31 @@ struct Box {
     return (x.array() >= lo.array()).all() && (x.array() < hi.array()).all();
   }
 };
+
+/// An allocator whose resize() leaves new ints uninitialised: a list is grown by all of a
+/// particle's candidates, written, and cut back to its neighbours (neighbor_search.cpp), and
+/// zeroing the candidates first cost more than writing them (about 1100 a particle in 3D).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialised: no write
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A neighbour list's storage.
+using IndexList = std::vector<std::int32_t, UninitialisedAllocator<std::int32_t>>;
 
 template <int D>
 class NeighborSearch {
@@ -74,8 +101,8 @@ class NeighborSearch {
   /// there (the same lists for any thread count, and no second copy to join them).
   struct BlockedList {
     static constexpr std::size_t kBlockSize = 256;
-    std::vector<std::uint32_t> start;               // a particle's first entry in its block
-    std::vector<std::vector<std::int32_t>> blocks;  // kept for their capacity
+    std::vector<std::uint32_t> start;  // a particle's first entry in its block
+    std::vector<IndexList> blocks;     // kept for their capacity
     Range range(std::size_t i) const {
       const auto& block = blocks[i / kBlockSize];
       const std::size_t end =
@@ -84,8 +111,9 @@ class NeighborSearch {
     }
     std::size_t size() const;
   };
-  void collect(const std::vector<Vec<D>>& positions, std::size_t i, std::vector<std::int32_t>& wide,
-               std::vector<std::int32_t>* near) const;
+  void collect(const std::vector<Vec<D>>& positions, std::size_t i, IndexList& wide,
+               IndexList* near) const;
+  void cut_row(const Vec<D>& x, const IVec<D>& k, int& from, int& to) const;
   void sort_into_cells(const std::vector<Vec<D>>& positions);
 
   static constexpr int kCellsPerRadius = 2;

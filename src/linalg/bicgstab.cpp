@@ -21,13 +21,12 @@ class RowPasses {
         rows_(static_cast<std::size_t>(a.rows())),
         parallel_(a.nonZeros() > kSerialEntries) {}
 
-  /// body(i) for every row i.
+  /// body(begin, end) for every block of rows [begin, end).
   template <class Body>
   void each(Body&& body) const {
     const std::size_t blocks = (rows_ + kBlockRows - 1) / kBlockRows;
     const auto block = [&](std::size_t b) {
-      const std::size_t end = std::min(rows_, (b + 1) * kBlockRows);
-      for (std::size_t i = b * kBlockRows; i < end; ++i) body(i);
+      body(b * kBlockRows, std::min(rows_, (b + 1) * kBlockRows));
     };
     if (parallel_) {
       for_each_index(blocks, block);
@@ -36,15 +35,19 @@ class RowPasses {
     }
   }
 
-  /// (A p)_i as Eigen forms it: a running sum from zero over the row in its stored order,
-  /// added to a zeroed result.
-  double row_product(std::size_t i, const Vector& p) const {
+  /// q = A p for the rows [begin, end), each (A p)_i as Eigen forms it: a running sum from
+  /// zero over the row in its stored order, added to a zeroed result. With `minus_from`,
+  /// q = b - A p instead.
+  void product(std::size_t begin, std::size_t end, const double* p, double* q,
+               const double* minus_from = nullptr) const {
     const int* outer = a_.outerIndexPtr();
     const int* inner = a_.innerIndexPtr();
     const double* value = a_.valuePtr();
-    double sum = 0.0;
-    for (int e = outer[i]; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
-    return 0.0 + sum;
+    for (std::size_t i = begin; i < end; ++i) {
+      double sum = 0.0;
+      for (int e = outer[i]; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
+      q[i] = minus_from ? minus_from[i] - (0.0 + sum) : 0.0 + sum;
+    }
   }
 
  private:
@@ -73,9 +76,12 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
   const Vector inverse = inverse_diagonal(a, params.preconditioner == Preconditioner::Jacobi);
   const Eigen::Index n = a.rows();
   Vector r(n);
-  rows.each([&](std::size_t i) {
-    r[static_cast<Eigen::Index>(i)] = b[static_cast<Eigen::Index>(i)] - rows.row_product(i, x);
-  });
+  const auto residual = [&] {
+    rows.each([&](std::size_t i0, std::size_t i1) {
+      rows.product(i0, i1, x.data(), r.data(), b.data());
+    });
+  };
+  residual();
   Vector r0 = r;
   double r0_norm2 = r0.squaredNorm();
   const double b_norm2 = b.squaredNorm();
@@ -84,40 +90,51 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
   const double limit2 = params.tolerance * params.tolerance * b_norm2;
   const double eps = std::numeric_limits<double>::epsilon();
   const double eps2 = eps * eps;
+  // Raw pointers for the elementwise passes: distinct vectors, so the loops vectorise as
+  // Eigen's expressions do.
+  double* __restrict pp = p.data();
+  double* __restrict yp = y.data();
+  double* __restrict sp = s.data();
+  double* __restrict zp = z.data();
+  double* __restrict xp = x.data();
+  double* __restrict rp = r.data();
+  const double* __restrict vp = v.data();
+  const double* __restrict tp = t.data();
+  const double* __restrict dp = inverse.data();
   int k = 0;
   int restarts = 0;
   while (r.squaredNorm() > limit2 && k < params.max_iterations) {
     const double rho_old = rho;
     rho = r0.dot(r);
     if (std::abs(rho) < eps2 * r0_norm2) {  // r too nearly orthogonal to r0: start again
-      rows.each([&](std::size_t i) {
-        r[static_cast<Eigen::Index>(i)] =
-            b[static_cast<Eigen::Index>(i)] - rows.row_product(i, x);
-      });
+      residual();
       r0 = r;
       rho = r0_norm2 = r.squaredNorm();
       if (restarts++ == 0) k = 0;
     }
     const double beta = (rho / rho_old) * (alpha / w);
-    rows.each([&](std::size_t u) {
-      const auto i = static_cast<Eigen::Index>(u);
-      p[i] = r[i] + beta * (p[i] - w * v[i]);
-      y[i] = inverse[i] * p[i];
+    rows.each([&](std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        pp[i] = rp[i] + beta * (pp[i] - w * vp[i]);
+        yp[i] = dp[i] * pp[i];
+      }
     });
-    rows.each([&](std::size_t i) { v[static_cast<Eigen::Index>(i)] = rows.row_product(i, y); });
+    rows.each([&](std::size_t i0, std::size_t i1) { rows.product(i0, i1, yp, v.data()); });
     alpha = rho / r0.dot(v);
-    rows.each([&](std::size_t u) {
-      const auto i = static_cast<Eigen::Index>(u);
-      s[i] = r[i] - alpha * v[i];
-      z[i] = inverse[i] * s[i];
+    rows.each([&](std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        sp[i] = rp[i] - alpha * vp[i];
+        zp[i] = dp[i] * sp[i];
+      }
     });
-    rows.each([&](std::size_t i) { t[static_cast<Eigen::Index>(i)] = rows.row_product(i, z); });
+    rows.each([&](std::size_t i0, std::size_t i1) { rows.product(i0, i1, zp, t.data()); });
     const double t_norm2 = t.squaredNorm();
     w = t_norm2 > 0.0 ? t.dot(s) / t_norm2 : 0.0;
-    rows.each([&](std::size_t u) {
-      const auto i = static_cast<Eigen::Index>(u);
-      x[i] += alpha * y[i] + w * z[i];
-      r[i] = s[i] - w * t[i];
+    rows.each([&](std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        xp[i] += alpha * yp[i] + w * zp[i];
+        rp[i] = sp[i] - w * tp[i];
+      }
     });
     ++k;
   }

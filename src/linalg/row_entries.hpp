@@ -33,53 +33,6 @@ inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t 
 
 using RowEntries = std::vector<std::pair<int, double>>;
 
-/// Writes the merged row `entries` (columns below `columns`) to `inner` and `value`, sorted by
-/// column; returns its length. A row whose columns are all distinct (every row but those of
-/// dummies sharing a source and of ghost stencils) sorts its 4-byte column indices alone and
-/// takes each value from where its column was; that is the result merge_row_entries gives,
-/// for about half the time of sorting the 16-byte pairs (docs/performance.md). A row with a
-/// repeated column goes through merge_row_entries, so its sums are formed in the same order.
-class RowMerger {
- public:
-  std::size_t write(RowEntries& entries, std::size_t columns, int* inner, double* value) {
-    if (seen_.size() < columns) seen_.resize(columns, 0);
-    if (where_.size() < columns) where_.resize(columns);
-    ++stamp_;
-    sorted_.clear();
-    bool repeated = false;
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      const auto c = static_cast<std::size_t>(entries[e].first);
-      if (seen_[c] == stamp_) {
-        repeated = true;
-        break;
-      }
-      seen_[c] = stamp_;
-      where_[c] = static_cast<std::uint32_t>(e);
-      sorted_.push_back(entries[e].first);
-    }
-    if (repeated) {
-      const std::size_t merged = merge_row_entries(entries.data(), entries.size());
-      for (std::size_t e = 0; e < merged; ++e) {
-        inner[e] = entries[e].first;
-        value[e] = entries[e].second;
-      }
-      return merged;
-    }
-    std::sort(sorted_.begin(), sorted_.end());
-    for (std::size_t e = 0; e < sorted_.size(); ++e) {
-      inner[e] = sorted_[e];
-      value[e] = entries[where_[static_cast<std::size_t>(sorted_[e])]].second;
-    }
-    return sorted_.size();
-  }
-
- private:
-  std::vector<std::uint64_t> seen_;  // the stamp of the last row that had the column
-  std::vector<std::uint32_t> where_;
-  std::vector<int> sorted_;
-  std::uint64_t stamp_ = 0;
-};
-
 /// Assembles a square CSR `matrix` of items * width rows in its own arrays: item k owns rows
 /// k width .. k width + width - 1, each with at most bound(k) entries, which fill(k, rows)
 /// appends to `rows` (a span of `width` emptied scratch rows of the calling thread) in any
@@ -104,7 +57,6 @@ void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
   std::atomic<bool> overflow{false};  // thrown after the parallel loop, not from inside it
   for_each_index(items, [&](std::size_t k) {
     thread_local std::vector<RowEntries> scratch;
-    thread_local RowMerger merger;
     scratch.resize(width);
     for (auto& row : scratch) row.clear();
     fill(k, std::span<RowEntries>(scratch.data(), width));
@@ -115,7 +67,12 @@ void assemble_rows(std::size_t items, std::size_t width, Bound bound, Fill fill,
         overflow = true;
         return;
       }
-      size[r] = static_cast<int>(merger.write(row, rows, inner + slot[r], value + slot[r]));
+      const std::size_t merged = merge_row_entries(row.data(), row.size());
+      for (std::size_t e = 0; e < merged; ++e) {
+        inner[slot[r] + static_cast<std::int64_t>(e)] = row[e].first;
+        value[slot[r] + static_cast<std::int64_t>(e)] = row[e].second;
+      }
+      size[r] = static_cast<int>(merged);
     }
   });
   if (overflow) throw std::logic_error("assemble_rows: a row has more entries than its bound");
