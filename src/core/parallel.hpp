@@ -28,6 +28,11 @@ inline void set_thread_count(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
 }
 
+/// True inside a parallel loop: a loop there runs on its own thread (no nested team).
+inline bool in_parallel_loop() {
+  return omp_in_parallel() != 0;
+}
+
 inline int thread_count() {
   return omp_get_max_threads();
 }

@@ -9,27 +9,51 @@
 namespace freshflow::linalg {
 namespace {
 
-/// The rows in blocks, the unit of the parallel passes; a system of fewer entries than
-/// kSerialEntries runs them on the calling thread (a parallel region costs more than the pass).
+/// The rows in blocks, the unit of the parallel passes (each row is computed whole by one
+/// thread, so the blocks do not change the result). A pass is parallel only where it pays
+/// for its parallel region (a few microseconds): the products above kSerialEntries entries (as
+/// Eigen's), the vector updates above kSerialRows rows; none inside a parallel loop (the
+/// implicit ghosts' components are solved side by side, one thread each). Measured in
+/// docs/performance.md: on the 4 mm viscous collapse, updates in parallel at every size made
+/// the step 17 % slower.
 class RowPasses {
  public:
-  static constexpr std::size_t kBlockRows = 1024;
   static constexpr Eigen::Index kSerialEntries = 20000;
+  static constexpr Eigen::Index kSerialRows = 50000;
 
   explicit RowPasses(const SparseMatrix& a)
       : a_(a),
         rows_(static_cast<std::size_t>(a.rows())),
-        parallel_(a.nonZeros() > kSerialEntries) {}
+        parallel_products_(a.nonZeros() > kSerialEntries && !in_parallel_loop()),
+        parallel_updates_(a.rows() > kSerialRows && !in_parallel_loop()),
+        block_rows_(
+            std::max<std::size_t>(64, (rows_ + 8 * static_cast<std::size_t>(thread_count()) - 1) /
+                                          (8 * static_cast<std::size_t>(thread_count())))) {}
 
-  /// body(begin, end) for every block of rows [begin, end).
+  /// body(begin, end) for every block of rows [begin, end) of a vector update.
   template <class Body>
   void each(Body&& body) const {
-    const std::size_t blocks = (rows_ + kBlockRows - 1) / kBlockRows;
+    over_blocks(parallel_updates_, body);
+  }
+
+  /// q = A p (or b - A p with `minus_from`) over all rows.
+  void multiply(const double* p, double* q, const double* minus_from = nullptr) const {
+    over_blocks(parallel_products_,
+                [&](std::size_t i0, std::size_t i1) { product(i0, i1, p, q, minus_from); });
+  }
+
+ private:
+  template <class Body>
+  void over_blocks(bool parallel, Body&& body) const {
+    const std::size_t blocks = (rows_ + block_rows_ - 1) / block_rows_;
     const auto block = [&](std::size_t b) {
-      body(b * kBlockRows, std::min(rows_, (b + 1) * kBlockRows));
+      body(b * block_rows_, std::min(rows_, (b + 1) * block_rows_));
     };
-    if (parallel_) {
-      for_each_index(blocks, block);
+    if (parallel) {  // blocks dealt round the threads: rows near walls have fewer entries
+      const auto lanes = static_cast<std::size_t>(thread_count());
+      for_each_index(lanes, [&](std::size_t lane) {
+        for (std::size_t b = lane; b < blocks; b += lanes) block(b);
+      });
     } else {
       for (std::size_t b = 0; b < blocks; ++b) block(b);
     }
@@ -50,10 +74,11 @@ class RowPasses {
     }
   }
 
- private:
   const SparseMatrix& a_;
   std::size_t rows_;
-  bool parallel_;
+  bool parallel_products_;
+  bool parallel_updates_;
+  std::size_t block_rows_;  // eight blocks a thread
 };
 
 Vector inverse_diagonal(const SparseMatrix& a, bool jacobi) {
@@ -76,11 +101,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
   const Vector inverse = inverse_diagonal(a, params.preconditioner == Preconditioner::Jacobi);
   const Eigen::Index n = a.rows();
   Vector r(n);
-  const auto residual = [&] {
-    rows.each([&](std::size_t i0, std::size_t i1) {
-      rows.product(i0, i1, x.data(), r.data(), b.data());
-    });
-  };
+  const auto residual = [&] { r = b - a * x; };
   residual();
   Vector r0 = r;
   double r0_norm2 = r0.squaredNorm();
@@ -119,7 +140,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         yp[i] = dp[i] * pp[i];
       }
     });
-    rows.each([&](std::size_t i0, std::size_t i1) { rows.product(i0, i1, yp, v.data()); });
+    v.noalias() = a * y;
     alpha = rho / r0.dot(v);
     rows.each([&](std::size_t i0, std::size_t i1) {
       for (std::size_t i = i0; i < i1; ++i) {
@@ -127,7 +148,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         zp[i] = dp[i] * sp[i];
       }
     });
-    rows.each([&](std::size_t i0, std::size_t i1) { rows.product(i0, i1, zp, t.data()); });
+    t.noalias() = a * z;
     const double t_norm2 = t.squaredNorm();
     w = t_norm2 > 0.0 ? t.dot(s) / t_norm2 : 0.0;
     rows.each([&](std::size_t i0, std::size_t i1) {
