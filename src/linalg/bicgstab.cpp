@@ -9,13 +9,14 @@
 namespace freshflow::linalg {
 namespace {
 
-/// The rows in blocks, the unit of the parallel passes (each row is computed whole by one
-/// thread, so the blocks do not change the result). A pass is parallel only where it pays
-/// for its parallel region (a few microseconds): the products above kSerialEntries entries (as
-/// Eigen's), the vector updates above kSerialRows rows; none inside a parallel loop (the
-/// implicit ghosts' components are solved side by side, one thread each). Measured in
-/// docs/performance.md: on the 4 mm viscous collapse, updates in parallel at every size made
-/// the step 17 % slower.
+/// The rows in blocks, the unit of the parallel passes (each row, or element, is computed
+/// whole by one thread, so the blocks do not change the result). A pass is parallel only where
+/// it pays for its parallel region (a few microseconds): a product above kSerialEntries
+/// entries (as Eigen's), a vector update above kSerialRows rows, neither inside a parallel loop
+/// (the implicit ghosts' components are solved side by side, one thread each). Eight blocks a
+/// thread under static scheduling: on the 4 mm viscous collapse, blocks of 1024 rows (two or
+/// three a thread) and updates in parallel at every size made the step 17 % slower than
+/// Eigen's; these settings, 7 % faster.
 class RowPasses {
  public:
   static constexpr Eigen::Index kSerialEntries = 20000;
@@ -36,10 +37,19 @@ class RowPasses {
     over_blocks(parallel_updates_, body);
   }
 
-  /// q = A p (or b - A p with `minus_from`) over all rows.
+  /// q = A p, or b - A p with `minus_from`, each (A p)_i as Eigen forms it: a running sum from
+  /// zero over the row in its stored order, added to a zeroed result.
   void multiply(const double* p, double* q, const double* minus_from = nullptr) const {
-    over_blocks(parallel_products_,
-                [&](std::size_t i0, std::size_t i1) { product(i0, i1, p, q, minus_from); });
+    const int* outer = a_.outerIndexPtr();
+    const int* inner = a_.innerIndexPtr();
+    const double* value = a_.valuePtr();
+    over_blocks(parallel_products_, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        double sum = 0.0;
+        for (int e = outer[i]; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
+        q[i] = minus_from ? minus_from[i] - (0.0 + sum) : 0.0 + sum;
+      }
+    });
   }
 
  private:
@@ -49,28 +59,10 @@ class RowPasses {
     const auto block = [&](std::size_t b) {
       body(b * block_rows_, std::min(rows_, (b + 1) * block_rows_));
     };
-    if (parallel) {  // blocks dealt round the threads: rows near walls have fewer entries
-      const auto lanes = static_cast<std::size_t>(thread_count());
-      for_each_index(lanes, [&](std::size_t lane) {
-        for (std::size_t b = lane; b < blocks; b += lanes) block(b);
-      });
+    if (parallel) {
+      for_each_index(blocks, block);
     } else {
       for (std::size_t b = 0; b < blocks; ++b) block(b);
-    }
-  }
-
-  /// q = A p for the rows [begin, end), each (A p)_i as Eigen forms it: a running sum from
-  /// zero over the row in its stored order, added to a zeroed result. With `minus_from`,
-  /// q = b - A p instead.
-  void product(std::size_t begin, std::size_t end, const double* p, double* q,
-               const double* minus_from = nullptr) const {
-    const int* outer = a_.outerIndexPtr();
-    const int* inner = a_.innerIndexPtr();
-    const double* value = a_.valuePtr();
-    for (std::size_t i = begin; i < end; ++i) {
-      double sum = 0.0;
-      for (int e = outer[i]; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
-      q[i] = minus_from ? minus_from[i] - (0.0 + sum) : 0.0 + sum;
     }
   }
 
@@ -78,7 +70,7 @@ class RowPasses {
   std::size_t rows_;
   bool parallel_products_;
   bool parallel_updates_;
-  std::size_t block_rows_;  // eight blocks a thread
+  std::size_t block_rows_;
 };
 
 Vector inverse_diagonal(const SparseMatrix& a, bool jacobi) {
@@ -101,7 +93,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
   const Vector inverse = inverse_diagonal(a, params.preconditioner == Preconditioner::Jacobi);
   const Eigen::Index n = a.rows();
   Vector r(n);
-  const auto residual = [&] { r = b - a * x; };
+  const auto residual = [&] { rows.multiply(x.data(), r.data(), b.data()); };
   residual();
   Vector r0 = r;
   double r0_norm2 = r0.squaredNorm();
@@ -140,7 +132,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         yp[i] = dp[i] * pp[i];
       }
     });
-    v.noalias() = a * y;
+    rows.multiply(yp, v.data());
     alpha = rho / r0.dot(v);
     rows.each([&](std::size_t i0, std::size_t i1) {
       for (std::size_t i = i0; i < i1; ++i) {
@@ -148,7 +140,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         zp[i] = dp[i] * sp[i];
       }
     });
-    t.noalias() = a * z;
+    rows.multiply(zp, t.data());
     const double t_norm2 = t.squaredNorm();
     w = t_norm2 > 0.0 ? t.dot(s) / t_norm2 : 0.0;
     rows.each([&](std::size_t i0, std::size_t i1) {

@@ -7,11 +7,11 @@
 // to Eigen, whose vectorised reduction fixes the order of the additions. A solve therefore
 // gives the same bits as Eigen's, on which the verification runs were measured (the late front
 // of the water dam break moves by a spacing with the last bit of a solve: docs/performance.md).
-// What changes is where the work runs: Eigen does the vector updates on one thread beside its
-// parallel product; here the products and the updates (fused, three passes a step) run over
-// rows in parallel, each element computed by one thread, so the result does not depend on the
-// thread count. The five inner products a step stay serial: an order of addition split over
-// threads would change the bits.
+// What changes is how the passes run: Eigen makes five vector updates a step on one thread
+// beside its parallel products; here the updates are fused into three, and the products and
+// (on large systems) the updates run in parallel, each row or element computed by one thread,
+// so the result does not depend on the thread count. The five inner products a step stay
+// Eigen's serial ones: an order of addition split over threads would change the bits.
 
 #include "linalg/sparse_solver.hpp"
 
