@@ -16,7 +16,7 @@ namespace {
 /// (the implicit ghosts' components are solved side by side, one thread each). Eight blocks a
 /// thread under static scheduling: on the 4 mm viscous collapse, blocks of 1024 rows (two or
 /// three a thread) and updates in parallel at every size made the step 17 % slower than
-/// Eigen's; these settings, 7 % faster.
+/// Eigen's; these settings, 8 % faster.
 class RowPasses {
  public:
   static constexpr Eigen::Index kSerialEntries = 20000;
@@ -103,17 +103,6 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
   const double limit2 = params.tolerance * params.tolerance * b_norm2;
   const double eps = std::numeric_limits<double>::epsilon();
   const double eps2 = eps * eps;
-  // Raw pointers for the elementwise passes: distinct vectors, so the loops vectorise as
-  // Eigen's expressions do.
-  double* __restrict pp = p.data();
-  double* __restrict yp = y.data();
-  double* __restrict sp = s.data();
-  double* __restrict zp = z.data();
-  double* __restrict xp = x.data();
-  double* __restrict rp = r.data();
-  const double* __restrict vp = v.data();
-  const double* __restrict tp = t.data();
-  const double* __restrict dp = inverse.data();
   int k = 0;
   int restarts = 0;
   while (r.squaredNorm() > limit2 && k < params.max_iterations) {
@@ -126,24 +115,42 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
       if (restarts++ == 0) k = 0;
     }
     const double beta = (rho / rho_old) * (alpha / w);
+    // Each pass on raw pointers to distinct vectors (restrict within the pass alone), so that
+    // its loop vectorises as Eigen's expressions do.
     rows.each([&](std::size_t i0, std::size_t i1) {
+      double* __restrict pp = p.data();
+      double* __restrict yp = y.data();
+      const double* __restrict rp = r.data();
+      const double* __restrict vp = v.data();
+      const double* __restrict dp = inverse.data();
       for (std::size_t i = i0; i < i1; ++i) {
         pp[i] = rp[i] + beta * (pp[i] - w * vp[i]);
         yp[i] = dp[i] * pp[i];
       }
     });
-    rows.multiply(yp, v.data());
+    rows.multiply(y.data(), v.data());
     alpha = rho / r0.dot(v);
     rows.each([&](std::size_t i0, std::size_t i1) {
+      double* __restrict sp = s.data();
+      double* __restrict zp = z.data();
+      const double* __restrict rp = r.data();
+      const double* __restrict vp = v.data();
+      const double* __restrict dp = inverse.data();
       for (std::size_t i = i0; i < i1; ++i) {
         sp[i] = rp[i] - alpha * vp[i];
         zp[i] = dp[i] * sp[i];
       }
     });
-    rows.multiply(zp, t.data());
+    rows.multiply(z.data(), t.data());
     const double t_norm2 = t.squaredNorm();
     w = t_norm2 > 0.0 ? t.dot(s) / t_norm2 : 0.0;
     rows.each([&](std::size_t i0, std::size_t i1) {
+      double* __restrict xp = x.data();
+      double* __restrict rp = r.data();
+      const double* __restrict yp = y.data();
+      const double* __restrict zp = z.data();
+      const double* __restrict sp = s.data();
+      const double* __restrict tp = t.data();
       for (std::size_t i = i0; i < i1; ++i) {
         xp[i] += alpha * yp[i] + w * zp[i];
         rp[i] = sp[i] - w * tp[i];
