@@ -68,9 +68,9 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
   // (the matrix read once an iteration for all of them, rows in parallel: stacked_solver.hpp).
   // BiCGSTAB solves each component by itself: on the stacked system it broke down (a NaN after
   // 199 iterations in step 186 of the viscous dam break, where the components converge in 54
-  // and 39), so they run side by side, one thread each (Eigen's own loops stay serial inside a
-  // parallel region: the same result for any thread count); hypre's multigrid takes them one
-  // after the other on the main thread (amg_solver.cpp).
+  // and 39), so they run side by side, one thread each (a solve's passes stay serial inside a
+  // parallel loop, bicgstab.hpp: the same result for any thread count); hypre's multigrid takes
+  // them one after the other on the main thread (amg_solver.cpp).
   const bool stacked = params.method == linalg::KrylovMethod::ConjugateGradient &&
                        params.preconditioner != linalg::Preconditioner::Amg &&
                        params.preconditioner != linalg::Preconditioner::IncompleteLu;
