@@ -191,22 +191,20 @@ TEST(SparseSolver, JacobiBiCgStabGivesEigensBitsOnAnyThreadCount) {
     Vector reference;
     int iterations = 0;
     double error = 0.0;
+    const auto eigen_solve = [&](auto& eigen) {
+      eigen.setTolerance(1e-10);
+      eigen.setMaxIterations(5000);
+      eigen.compute(a);
+      reference = eigen.solveWithGuess(b, guess);
+      iterations = static_cast<int>(eigen.iterations());
+      error = eigen.error();
+    };
     if (pre == Preconditioner::Jacobi) {
       Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> eigen;
-      eigen.setTolerance(1e-10);
-      eigen.setMaxIterations(5000);
-      eigen.compute(a);
-      reference = eigen.solveWithGuess(b, guess);
-      iterations = static_cast<int>(eigen.iterations());
-      error = eigen.error();
+      eigen_solve(eigen);
     } else {
       Eigen::BiCGSTAB<SparseMatrix, Eigen::IdentityPreconditioner> eigen;
-      eigen.setTolerance(1e-10);
-      eigen.setMaxIterations(5000);
-      eigen.compute(a);
-      reference = eigen.solveWithGuess(b, guess);
-      iterations = static_cast<int>(eigen.iterations());
-      error = eigen.error();
+      eigen_solve(eigen);
     }
     EXPECT_EQ(ours.iterations, iterations) << to_string(pre);
     EXPECT_EQ(ours.relative_residual, error) << to_string(pre);
