@@ -85,12 +85,13 @@ linalg::SparseSolverParams read_solver(CaseReader& r, const std::string& section
   const auto method = r.choice(section + ".method", default_method, {"bicgstab", "cg"});
   p.method =
       method == "cg" ? linalg::KrylovMethod::ConjugateGradient : linalg::KrylovMethod::BiCgStab;
-  const auto pre =
-      r.choice(section + ".preconditioner", "jacobi", {"jacobi", "ilut", "amg", "none"});
-  p.preconditioner = pre == "ilut"   ? linalg::Preconditioner::IncompleteLu
-                     : pre == "amg"  ? linalg::Preconditioner::Amg
-                     : pre == "none" ? linalg::Preconditioner::None
-                                     : linalg::Preconditioner::Jacobi;
+  const auto pre = r.choice(section + ".preconditioner", "jacobi",
+                            {"jacobi", "ilut", "amg", "two_level", "none"});
+  p.preconditioner = pre == "ilut"        ? linalg::Preconditioner::IncompleteLu
+                     : pre == "amg"       ? linalg::Preconditioner::Amg
+                     : pre == "two_level" ? linalg::Preconditioner::TwoLevel
+                     : pre == "none"      ? linalg::Preconditioner::None
+                                          : linalg::Preconditioner::Jacobi;
   p.tolerance = r.real(section + ".tolerance", p.tolerance, Limits::above_up_to(0.0, 0.1), "");
   p.max_iterations =
       static_cast<int>(r.integer(section + ".max_iterations", p.max_iterations, 1, 1000000));

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/parallel.hpp"
+#include "linalg/two_level.hpp"
 
 namespace freshflow::linalg {
 namespace {
@@ -88,9 +89,22 @@ Vector inverse_diagonal(const SparseMatrix& a, bool jacobi) {
 }  // namespace
 
 SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
-                            const SparseSolverParams& params) {
+                            const SparseSolverParams& params,
+                            const TwoLevelPreconditioner* coarse) {
   const RowPasses rows(a);
-  const Vector inverse = inverse_diagonal(a, params.preconditioner == Preconditioner::Jacobi);
+  const Vector inverse = inverse_diagonal(a, params.preconditioner != Preconditioner::None);
+  Eigen::MatrixXd e;  // the coarse correction, one row an aggregate
+  // y += P A_c^-1 P^T of what y = D^-1 was taken of (two_level.hpp)
+  const auto add_coarse_correction = [&](const Vector& of, Vector& y) {
+    if (!coarse) return;
+    coarse->solve_coarse(of.data(), 1, e);
+    rows.each([&](std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i) {
+        const int c = coarse->aggregate(i);
+        if (c >= 0) y[static_cast<Eigen::Index>(i)] += e(c, 0);
+      }
+    });
+  };
   const Eigen::Index n = a.rows();
   Vector r(n);
   const auto residual = [&] { rows.multiply(x.data(), r.data(), b.data()); };
@@ -128,6 +142,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         yp[i] = dp[i] * pp[i];
       }
     });
+    add_coarse_correction(p, y);
     rows.multiply(y.data(), v.data());
     alpha = rho / r0.dot(v);
     rows.each([&](std::size_t i0, std::size_t i1) {
@@ -141,6 +156,7 @@ SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
         zp[i] = dp[i] * sp[i];
       }
     });
+    add_coarse_correction(s, z);
     rows.multiply(z.data(), t.data());
     const double t_norm2 = t.squaredNorm();
     w = t_norm2 > 0.0 ? t.dot(s) / t_norm2 : 0.0;

@@ -17,11 +17,16 @@
 
 namespace freshflow::linalg {
 
+class TwoLevelPreconditioner;
+
 /// Solves A x = b from the guess in x to |b - A x| / |b| <= params.tolerance within
 /// params.max_iterations; params.preconditioner is Jacobi (1 / a_ii, 1 where a_ii is missing or
-/// zero, as Eigen's DiagonalPreconditioner) or None. b must not be zero (the caller returns
+/// zero, as Eigen's DiagonalPreconditioner), TwoLevel (Jacobi and a coarse correction,
+/// two_level.hpp; no longer Eigen's arithmetic) or None. b must not be zero (the caller returns
 /// x = 0 for it).
+/// `coarse`: the two-level preconditioner's setup, for params.preconditioner TwoLevel.
 SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
-                            const SparseSolverParams& params);
+                            const SparseSolverParams& params,
+                            const TwoLevelPreconditioner* coarse = nullptr);
 
 }  // namespace freshflow::linalg

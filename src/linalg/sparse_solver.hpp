@@ -11,10 +11,13 @@ namespace freshflow::linalg {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 using Vector = Eigen::VectorXd;
+/// Columns of unknowns, one row per unknown: row-major, so a row's m values are adjacent.
+using ColumnBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 enum class KrylovMethod { BiCgStab, ConjugateGradient };
-/// Amg: hypre's BoomerAMG with hypre's Krylov solvers (amg_solver.hpp).
-enum class Preconditioner { Jacobi, IncompleteLu, Amg, None };
+/// Amg: hypre's BoomerAMG with hypre's Krylov solvers (amg_solver.hpp). TwoLevel: Jacobi plus
+/// a coarse correction on aggregates of the unknowns (two_level.hpp).
+enum class Preconditioner { Jacobi, IncompleteLu, Amg, TwoLevel, None };
 
 struct SparseSolverParams {
   KrylovMethod method = KrylovMethod::BiCgStab;
@@ -22,7 +25,8 @@ struct SparseSolverParams {
   double tolerance = 1e-8;  ///< relative residual |b - A x| / |b|
   int max_iterations = 1000;
   bool warm_start = true;  ///< start from the previous solution instead of zero
-  /// AMG only: solves one multigrid hierarchy serves (amg_solver.hpp); 1 builds it each solve.
+  /// AMG and two-level: solves one multigrid hierarchy (amg_solver.hpp) or one two-level coarse
+  /// space (two_level.hpp) serves, in a SparseSolver; 1 builds it for each solve.
   int amg_setup_interval = 1;
 };
 
@@ -38,9 +42,12 @@ SolveReport solve(const SparseMatrix& a, const Vector& b, Vector& x,
                   const SparseSolverParams& params);
 
 class AmgSolver;
+struct KeptTwoLevel;
 
-/// The same solve, keeping between calls what may be kept: the multigrid hierarchy
-/// (params.amg_setup_interval). One per system that is solved again each step.
+/// The same solve, keeping between calls what may be kept: the multigrid hierarchy or the
+/// two-level coarse space (params.amg_setup_interval), set up again when the size changes, after
+/// that many solves, and when a solve with the kept one does not converge (that solve is then
+/// repeated from the same guess with a fresh one). One per system that is solved again each step.
 class SparseSolver {
  public:
   SparseSolver();
@@ -49,10 +56,14 @@ class SparseSolver {
   SparseSolver& operator=(SparseSolver&&) noexcept;
   SolveReport solve(const SparseMatrix& a, const Vector& b, Vector& x,
                     const SparseSolverParams& params);
+  /// A X = B for the columns of B at once (linalg::solve_stacked, stacked_solver.hpp).
+  SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlock& x,
+                            const SparseSolverParams& params);
   long amg_setups() const;  ///< multigrid hierarchies built so far
 
  private:
   std::unique_ptr<AmgSolver> amg_;
+  std::unique_ptr<KeptTwoLevel> two_level_;
 };
 
 std::string to_string(KrylovMethod m);

@@ -67,21 +67,22 @@ struct ScalarViscousRow {
   }
 };
 
-/// Solves the d components side by side on the one matrix (linalg/stacked_solver.hpp), from
-/// the fluid velocities as first guess, and writes the solution back into `velocity` when it
-/// converged.
+/// Solves the d components side by side on the one matrix (linalg/stacked_solver.hpp) with
+/// `solver` (which may keep a two-level setup), from the fluid velocities as first guess, and
+/// writes the solution back into `velocity` when it converged.
 template <int D>
 linalg::SolveReport solve_viscous_components(const linalg::SparseMatrix& matrix,
                                              const linalg::ColumnBlock& rhs,
                                              linalg::ColumnBlock& solution,
                                              const FluidUnknowns& unknowns,
                                              const linalg::SparseSolverParams& params,
+                                             linalg::SparseSolver& solver,
                                              std::vector<Vec<D>>& velocity) {
   const std::size_t rows = unknowns.size();
   solution.resize(static_cast<Eigen::Index>(rows), D);
   for (std::size_t k = 0; k < rows; ++k)
     solution.row(static_cast<Eigen::Index>(k)) = velocity[unknowns.particle_of[k]].transpose();
-  const auto report = linalg::solve_stacked(matrix, rhs, solution, params);
+  const auto report = solver.solve_stacked(matrix, rhs, solution, params);
   if (!report.converged) return report;
   for_each_index(rows, [&](std::size_t k) {
     velocity[unknowns.particle_of[k]] = solution.row(static_cast<Eigen::Index>(k)).transpose();

@@ -36,7 +36,7 @@ TEST(SparseSolver, EveryMethodAndPreconditionerSolvesThePoissonProblem) {
   const Vector b = Vector::Constant(n, 2.0 * h * h);
   for (auto method : {KrylovMethod::BiCgStab, KrylovMethod::ConjugateGradient})
     for (auto pre : {Preconditioner::Jacobi, Preconditioner::IncompleteLu, Preconditioner::Amg,
-                     Preconditioner::None}) {
+                     Preconditioner::TwoLevel, Preconditioner::None}) {
       SparseSolverParams p{method, pre, 1e-12, 5000, false};
       Vector x;
       const auto report = solve(a, b, x, p);

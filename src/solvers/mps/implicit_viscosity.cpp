@@ -75,7 +75,8 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
                        params.preconditioner != linalg::Preconditioner::Amg &&
                        params.preconditioner != linalg::Preconditioner::IncompleteLu;
   if (stacked)
-    return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, params, velocity);
+    return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, params, solver_,
+                                       velocity);
   std::array<linalg::Vector, D> u;
   std::array<linalg::SolveReport, D> reports;
   for (int a = 0; a < D; ++a) {
@@ -83,13 +84,15 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
     for (std::size_t k = 0; k < rows; ++k)
       u[a][static_cast<Eigen::Index>(k)] = velocity[unknowns_.particle_of[k]][a];
   }
+  // Multigrid and two-level keep their setup in solver_, which serves one solve at a time.
+  const bool keeps_setup = params.preconditioner == linalg::Preconditioner::Amg ||
+                           params.preconditioner == linalg::Preconditioner::TwoLevel;
   const auto solve_component = [&](std::size_t a) {
     linalg::Vector rhs = rhs_.col(static_cast<Eigen::Index>(a));
-    reports[a] = params.preconditioner == linalg::Preconditioner::Amg
-                     ? amg_.solve(matrix_, rhs, u[a], params)
-                     : linalg::solve(matrix_, rhs, u[a], params);
+    reports[a] = keeps_setup ? solver_.solve(matrix_, rhs, u[a], params)
+                             : linalg::solve(matrix_, rhs, u[a], params);
   };
-  if (params.preconditioner == linalg::Preconditioner::Amg) {
+  if (keeps_setup) {
     for (std::size_t a = 0; a < D; ++a) solve_component(a);
   } else {
     for_each_index(D, solve_component);

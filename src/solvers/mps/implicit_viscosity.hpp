@@ -44,7 +44,7 @@ class ImplicitViscosity final : public ViscousOperator<D> {
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_;       ///< one column per component
   linalg::ColumnBlock solution_;  ///< the stacked solve's unknowns
-  linalg::SparseSolver amg_;      ///< the multigrid path, which may keep its hierarchy
+  linalg::SparseSolver solver_;   ///< keeps a multigrid hierarchy or a two-level setup
 };
 
 }  // namespace freshflow

@@ -43,7 +43,7 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
   auto cg = params;
   cg.method = linalg::KrylovMethod::ConjugateGradient;
   cg.warm_start = true;  // from u*
-  return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, cg, velocity);
+  return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, cg, solver_, velocity);
 }
 
 template class SphImplicitViscosity<2>;

@@ -48,6 +48,7 @@ class SphImplicitViscosity {
   FluidUnknowns unknowns_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_, solution_;
+  linalg::SparseSolver solver_;  ///< keeps a two-level setup between steps
 };
 
 }  // namespace freshflow

@@ -1,0 +1,67 @@
+#pragma once
+// A two-level preconditioner for the particle systems (the viscosity's I + dt L_mu, the pressure
+// Poisson equation): Jacobi on the fine level plus an exact solve on a coarse space of
+// aggregates, added (an additive two-level Schwarz method, Toselli & Widlund 2005, ch. 2):
+//
+//   M^-1 r = D^-1 r + P A_c^-1 P^T r,   A_c = P^T A P,
+//
+// P the piecewise-constant prolongation of the aggregates (P_iI = 1 when row i belongs to
+// aggregate I). Jacobi alone removes the error of one particle against its neighbours in a few
+// iterations; what it takes long over is the smooth error, the mode that changes across the
+// whole domain (a plug of a yield-stress fluid moving as one body, the pressure's hydrostatic
+// part), which the coarse space of a few particles an aggregate holds and solves at once.
+//
+// The aggregates come from the matrix alone (the greedy aggregation of Vanek, Mandel & Brezina
+// 1996): a row's strong couplings are those with |a_ij| >= theta max_k |a_ik| (off-diagonal);
+// a row whose strong neighbours are all free starts an aggregate with them, the rows left join
+// the aggregate of their strongest neighbour. A row with no coupling at all (a free-surface row
+// P = 0) joins none: Jacobi solves it exactly. With the MPS weight re/r - 1 and theta = 0.25 the
+// strong neighbours are those within about 2 spacings, 6-9 particles an aggregate in 2D.
+//
+// The coarse solve is the Cholesky (LDL^T) factorization of A_c's symmetric part, exact for a
+// symmetric A. For the mildly nonsymmetric pressure system (dummy walls merged into their
+// sources: |A - A^T| / |A| about 1e-2) it takes the same iterations of BiCGSTAB as an LU of A_c
+// (14.4 a step on the 2 mm pipe) at about a third of the setup.
+//
+// The setup (the aggregates, A_c and its factorization) may serve several solves
+// (TwoLevelKeeper, sparse_solver.hpp): the particles move a fraction of a spacing a step, so an
+// earlier step's coarse space stays a good one, while the Jacobi part and the Krylov solver
+// always take the current matrix.
+
+#include <Eigen/SparseCholesky>
+#include <memory>
+#include <vector>
+
+#include "linalg/sparse_solver.hpp"
+
+namespace freshflow::linalg {
+
+class TwoLevelPreconditioner {
+ public:
+  /// The strength threshold theta of the aggregation (above).
+  static constexpr double kStrongCoupling = 0.25;
+
+  /// Aggregates A's rows, forms A_c and factors its symmetric part. Returns false when a
+  /// diagonal entry is zero (no Jacobi) or the factorization fails.
+  bool setup(const SparseMatrix& a);
+
+  /// The coarse correction of `columns` interleaved columns of r (r[k columns + c]): e =
+  /// A_c^-1 P^T r, written to `e` (coarse_rows() x columns), and the returned r . P e, the
+  /// correction's share of r . M^-1 r. Read-only: two threads may use one preconditioner.
+  double solve_coarse(const double* r, int columns, Eigen::MatrixXd& e) const;
+
+  /// Row k's aggregate (the row of e to add to its correction), -1 for a row in none.
+  int aggregate(std::size_t k) const { return aggregate_[k]; }
+  std::size_t rows() const { return aggregate_.size(); }
+  std::size_t coarse_rows() const { return coarse_rows_; }
+
+ private:
+  void aggregate_rows(const SparseMatrix& a);
+  Eigen::SparseMatrix<double> coarse_matrix(const SparseMatrix& a) const;
+
+  std::vector<int> aggregate_;
+  std::size_t coarse_rows_ = 0;
+  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> cholesky_;
+};
+
+}  // namespace freshflow::linalg
