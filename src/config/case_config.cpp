@@ -242,8 +242,9 @@ CaseConfig read_case(CaseReader& reader) {
     throw InputError(
         "solver.viscosity",
         "WCSPH's implicit viscosity (sph.viscous_integration = \"implicit\") is "
-        "solved by conjugate gradients with a Jacobi preconditioner or none: set "
-        "solver.viscosity.method = \"cg\" and .preconditioner = \"jacobi\" or \"none\"");
+        "solved by conjugate gradients with a Jacobi or two-level preconditioner or none: set "
+        "solver.viscosity.method = \"cg\" and .preconditioner = \"jacobi\", \"two_level\" "
+        "or \"none\"");
   c.mps.picard_iterations =
       static_cast<int>(reader.integer("solver.viscosity.picard_iterations", 1, 1, 100));
   c.mps.picard_tolerance = reader.real("solver.viscosity.picard_tolerance", c.mps.picard_tolerance,

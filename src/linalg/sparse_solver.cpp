@@ -18,17 +18,18 @@ struct KeptTwoLevel {
 
   /// Runs solve(coarse) with the kept setup, or a fresh one when there is none for a's size or
   /// it has served `interval` solves; a kept one that fails is replaced and the solve repeated
-  /// from `restart()`.
+  /// from `restart()`. Where no setup can be made (a zero diagonal, a coarse matrix that
+  /// cannot be factored) the solve runs with Jacobi alone, solve(nullptr).
   template <class Solve, class Restart>
   SolveReport run(const SparseMatrix& a, int interval, Solve&& solve, Restart&& restart) {
     const bool kept =
         ready && preconditioner.rows() == static_cast<std::size_t>(a.rows()) && age < interval;
-    if (!kept && !set_up(a)) return {};
+    if (!kept && !set_up(a)) return solve(nullptr);
     ++age;
     SolveReport report = solve(&preconditioner);
     if (!report.converged && kept) {
       restart();
-      if (!set_up(a)) return {};
+      if (!set_up(a)) return solve(nullptr);
       ++age;
       report = solve(&preconditioner);
     }
