@@ -15,8 +15,10 @@
 // 1996): a row's strong couplings are those with |a_ij| >= theta max_k |a_ik| (off-diagonal);
 // a row whose strong neighbours are all free starts an aggregate with them, the rows left join
 // the aggregate of their strongest neighbour. A row with no coupling at all (a free-surface row
-// P = 0) joins none: Jacobi solves it exactly. With the MPS weight re/r - 1 and theta = 0.25 the
-// strong neighbours are those within about 2 spacings, 6-9 particles an aggregate in 2D.
+// P = 0) joins none: Jacobi solves it exactly. With the Laplacian's weight re/r^3 and theta =
+// 0.25 the strong neighbours of a uniform row are those within 1.6 spacings (the 8 nearest on a
+// square lattice): about 9 particles an aggregate in 2D (850 aggregates for the 7900 rows of
+// the 2 mm pipe's pressure), about 28 in 3D.
 //
 // The coarse solve is the Cholesky (LDL^T) factorization of A_c's symmetric part, exact for a
 // symmetric A. For the mildly nonsymmetric pressure system (dummy walls merged into their
