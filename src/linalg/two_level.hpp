@@ -26,7 +26,7 @@
 // (14.4 a step on the 2 mm pipe) at about a third of the setup.
 //
 // The setup (the aggregates, A_c and its factorization) may serve several solves
-// (TwoLevelKeeper, sparse_solver.hpp): the particles move a fraction of a spacing a step, so an
+// (SparseSolver, sparse_solver.hpp): the particles move a fraction of a spacing a step, so an
 // earlier step's coarse space stays a good one, while the Jacobi part and the Krylov solver
 // always take the current matrix.
 
