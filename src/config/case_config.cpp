@@ -208,6 +208,7 @@ CaseConfig read_case(CaseReader& reader) {
                      "WCSPH the equation of state of two rest densities pushed a settling "
                      "aggregate upwards (docs/dpmp.md); use run.method = \"imps\"");
   c.wall = read_wall_slip(reader);
+  c.run.wall_guard = reader.boolean("wall.guard", c.run.wall_guard);
   c.mps = read_mps(reader);
   if (reader.has("mps.density_relaxation_time")) {
     if (reader.has("mps.density_relaxation"))

@@ -16,6 +16,8 @@ struct RunParams {
   double output_interval = 0.1;  ///< s between particle snapshots
   double checkpoint_interval = 1.0;
   long seed = 1;
+  /// `wall.guard`: keep every fluid centre in front of the wall surfaces (solvers/wall_guard.hpp)
+  bool wall_guard = true;
   double gravity = kStandardGravity;  ///< m/s2, magnitude; it points along -y (2D) or -z (3D)
 };
 

@@ -52,21 +52,29 @@ struct Call {
 
 TEST(Stages, ImpsListsItsStagesInOrder) {
   auto imps = imps_column();
-  const std::vector<std::string> expected{
-      "number_density",    "wall_velocities", "viscosity", "body_forces",
-      "predict_positions", "pressure",        "correct",   "check"};
+  const std::vector<std::string> expected{"number_density", "wall_velocities",   "viscosity",
+                                          "body_forces",    "predict_positions", "pressure",
+                                          "correct",        "wall_guard",        "check"};
   EXPECT_EQ(imps.stage_names(), expected);
-  const std::vector<std::string> predicted{
-      "number_density",       "wall_velocities",   "body_forces", "last_pressure", "viscosity",
-      "remove_last_pressure", "predict_positions", "pressure",    "correct",       "check"};
+  const std::vector<std::string> predicted{"number_density",
+                                           "wall_velocities",
+                                           "body_forces",
+                                           "last_pressure",
+                                           "viscosity",
+                                           "remove_last_pressure",
+                                           "predict_positions",
+                                           "pressure",
+                                           "correct",
+                                           "wall_guard",
+                                           "check"};
   EXPECT_EQ(imps_column(true).stage_names(), predicted);
 }
 
 TEST(Stages, WcsphListsItsStagesInOrder) {
   const auto sph = wcsph_column();
   const std::vector<std::string> expected{
-      "wall_velocities", "neighbors",     "shepard_filter", "pressure", "rates",
-      "slip_walls",      "accelerations", "time_step",      "advance",  "check"};
+      "wall_velocities", "neighbors", "shepard_filter", "pressure",   "rates", "slip_walls",
+      "accelerations",   "time_step", "advance",        "wall_guard", "check"};
   EXPECT_EQ(sph->stage_names(), expected);
 }
 

@@ -26,6 +26,7 @@ ImpsSolver<D>::ImpsSolver(ImpsConfig config, CaseParticles<D> geometry)
            config_.mps.pressure_laplacian_radius * config_.run.spacing),
       search_(geometry.domain, ops_.max_radius(), ops_.kernel().re),
       friction_(config_.wall_slip, geometry.wall_area_per_particle) {
+  walls_.guarding = config_.run.wall_guard;
   if (config_.mps.viscous_stress == ImpsParams::ViscousStress::Projected)
     viscous_operator_ = std::make_unique<ProjectedViscosity<D>>();
   else
@@ -297,33 +298,25 @@ void ImpsSolver<D>::check_state() const {
   }
 }
 
+/// The guard reads the pairs within 2 l0 at r*, where the walls already stand at r^{n+1}: the
+/// near list unless mps.number_density_radius is shorter than that. The first-layer wall
+/// particles have lists of their own, so the normals follow moving walls.
 template <int D>
-std::size_t ImpsSolver<D>::count_fluid_inside_walls() const {
+void ImpsSolver<D>::guard_walls() {
   const double l0 = config_.run.spacing;
-  std::vector<std::uint8_t> inside(particles_.size(), 0);
-  for_each_index(particles_.size(), [&](std::size_t i) {
-    if (particles_.type[i] != ParticleType::Fluid) return;
-    for (auto j : search_.near_neighbors(i))  // l0 < re
-      if (particles_.type[j] == ParticleType::DummyWall &&
-          (particles_.position[i] - particles_.position[j]).squaredNorm() < l0 * l0) {
-        inside[i] = 1;
-        return;
-      }
-  });
-  std::size_t count = 0;
-  for (auto v : inside) count += v;
-  return count;
+  const bool near_reaches = ops_.kernel().re >= 2.0 * l0;
+  const auto pairs = [&](std::size_t i) {
+    return near_reaches ? search_.near_neighbors(i) : search_.neighbors(i);
+  };
+  wall_normals_.update(particles_, l0, pairs);
+  walls_.note(freshflow::guard_walls(particles_, particles_.position, particles_.velocity,
+                                     wall_normals_, l0, pairs),
+              time_ + config_.run.time_step);
 }
 
 template <int D>
 std::vector<std::string> ImpsSolver<D>::warnings() const {
-  if (inside_walls_since_ < 0.0) return {};
-  return {fmt::format(
-      "{} fluid particle(s) went inside a wall (past its first layer, within one spacing of a "
-      "dummy wall particle), the first at t = {:.4g} s: the flow near them is not to be trusted, "
-      "and a stop rule on the largest speed may read their motion (docs/imps.md, \"Known "
-      "limits\")",
-      inside_walls_max_, inside_walls_since_)};
+  return walls_.warnings();
 }
 
 /// The step's stages in order (docs/stages.md); the pressure predictor puts the body forces
@@ -345,6 +338,7 @@ void ImpsSolver<D>::build_stages() {
   stages_.add("predict_positions", [this] { predict_positions(); });
   stages_.add("pressure", [this] { solve_pressure(); });
   stages_.add("correct", [this] { correct(); });
+  if (config_.run.wall_guard) stages_.add("wall_guard", [this] { guard_walls(); });
   if (!particles_.bodies.empty()) stages_.add("rigid_bodies", [this] { project_rigid_bodies(); });
   stages_.add("check", [this] {
     check_state();
@@ -375,9 +369,10 @@ void ImpsSolver<D>::step() {
                            *working_velocity_};
   });
   time_ += config_.run.time_step;
-  if (const std::size_t inside = count_fluid_inside_walls(); inside > 0) {
-    if (inside_walls_since_ < 0.0) inside_walls_since_ = time_;
-    inside_walls_max_ = std::max(inside_walls_max_, inside);
+  if (!config_.run.wall_guard) {
+    const auto near = [this](std::size_t i) { return search_.near_neighbors(i); };
+    walls_.note(count_inside_walls(particles_, particles_.position, config_.run.spacing, near),
+                time_);
   }
   ++step_;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -39,6 +39,7 @@
 #include "solvers/stages.hpp"
 #include "solvers/step_failure.hpp"
 #include "solvers/step_stats.hpp"
+#include "solvers/wall_guard.hpp"
 
 namespace freshflow {
 
@@ -91,7 +92,8 @@ class ImpsSolver : private SolverCore<D> {
   const std::vector<double>& shear_rate() const { return particles_.shear_rate; }
   /// The slip walls' drag of the last step (empty shares when no wall slips).
   const WallFriction<D>& wall_friction() const { return friction_; }
-  /// Fluid particles that went inside a wall (count_fluid_inside_walls), as a warning.
+  /// What the wall guard did (or, with `wall.guard = false`, who went inside a wall), as a
+  /// warning (wall_guard.hpp).
   std::vector<std::string> warnings() const;
 
  private:
@@ -114,10 +116,7 @@ class ImpsSolver : private SolverCore<D> {
   void correct();               // stage 7
   void project_rigid_bodies();  // after stage 7, with aggregate clusters (docs/dpmp.md)
   void check_state() const;
-  /// Fluid particles closer than one spacing to a dummy wall particle (wall layer >= 1): past
-  /// the first layer's plane, inside the wall. Legitimately the nearest dummy is 1.5 l0 away
-  /// or more (2 l0 below a fluid particle at its lattice place).
-  std::size_t count_fluid_inside_walls() const;
+  void guard_walls();  // after stage 7: no fluid centre behind a wall surface (wall_guard.hpp)
   void set_particle_constants();  // density_, needs_neighbors_ from type and material
   void build_stages();
   /// The step being taken, for the failure messages (step_failure.hpp).
@@ -155,8 +154,8 @@ class ImpsSolver : private SolverCore<D> {
   StageList<D> stages_;
   const std::vector<Vec<D>>* working_position_ = nullptr;  // r^n, then r* (hooks' view)
   const std::vector<Vec<D>>* working_velocity_ = nullptr;  // u^n, then u**
-  std::size_t inside_walls_max_ = 0;  // the most fluid particles inside walls at once
-  double inside_walls_since_ = -1.0;  // when the first one was found (s); < 0: never
+  WallGuardRecord walls_;  // what the wall guard did, or (guard off) who went inside a wall
+  WallNormals<D> wall_normals_;
   std::vector<WallReaction<D>> reactions_;
   double time_ = 0.0;
   long step_ = 0;

@@ -49,6 +49,8 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
   courant_term_.assign(n, 0.0);
   reactions_.assign(motions_.size(), WallReaction<D>{});
   dt_ = config_.run.time_step;
+  walls_.guarding = config_.run.wall_guard;
+  if (config_.run.wall_guard) update_wall_normals();
   build_stages();
 }
 
@@ -87,8 +89,8 @@ template <int D>
 std::vector<std::string> WcsphSolver<D>::warnings() const {
   std::vector<std::string> out;
   const double cap = config_.sph.viscosity_cap;
-  if (cap <= 0.0) return out;
   for (const auto& m : config_.materials) {
+    if (cap <= 0.0) break;
     const double plastic = plastic_viscosity(m.rheology);
     const double zero_shear = effective_viscosity(m.rheology, {});  // at rest, unloaded
     if (zero_shear > std::max(cap, plastic))
@@ -98,6 +100,7 @@ std::vector<std::string> WcsphSolver<D>::warnings() const {
           "is cut, so the yield stress acts only where the shear rate is high enough",
           std::max(cap, plastic), plastic));
   }
+  for (auto& w : walls_.warnings()) out.push_back(std::move(w));
   return out;
 }
 
@@ -189,6 +192,30 @@ void WcsphSolver<D>::check_state() const {
   }
 }
 
+template <int D>
+void WcsphSolver<D>::update_wall_normals() {
+  const double l0 = config_.run.spacing;
+  NeighborSearch<D> walls(search_.domain(), 2.0 * l0);
+  walls.build(particles_.position,
+              neighbor_mask(particles_, [](ParticleType t) { return t == ParticleType::Wall; }));
+  wall_normals_.update(particles_, l0, [&](std::size_t s) { return walls.neighbors(s); });
+}
+
+/// The fluid's lists of the step's start reach 2h >= 2 l0. A translating wall keeps its
+/// normals; a rotating one (a Taylor-Couette cylinder) has them found again each step.
+template <int D>
+void WcsphSolver<D>::guard_walls() {
+  for (const auto& m : motions_)
+    if (m.kind == WallMotion<D>::Kind::Rotation) {
+      update_wall_normals();
+      break;
+    }
+  const auto pairs = [this](std::size_t i) { return search_.neighbors(i); };
+  walls_.note(freshflow::guard_walls(particles_, particles_.position, particles_.velocity,
+                                     wall_normals_, config_.run.spacing, pairs),
+              step_end_);
+}
+
 /// The step's stages in order (docs/stages.md).
 template <int D>
 void WcsphSolver<D>::build_stages() {
@@ -220,6 +247,7 @@ void WcsphSolver<D>::build_stages() {
     step_end_ = clipped_.lands ? until_ : time_ + clipped_.dt;
   });
   stages_.add("advance", [this] { advance(clipped_.dt); });
+  if (config_.run.wall_guard) stages_.add("wall_guard", [this] { guard_walls(); });
   stages_.add("check", [this] {
     update_pressure();
     update_wall_pressure();

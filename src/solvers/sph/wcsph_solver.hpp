@@ -40,6 +40,7 @@
 #include "solvers/sph/time_step.hpp"
 #include "solvers/step_failure.hpp"
 #include "solvers/stepper.hpp"
+#include "solvers/wall_guard.hpp"
 
 namespace freshflow {
 
@@ -129,6 +130,10 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
   ClippedStep clipped_{};
   double step_end_ = std::numeric_limits<double>::quiet_NaN();  // t^n + dt once chosen
   std::vector<WallReaction<D>> reactions_;
+  WallGuardRecord walls_;  // what the wall guard did (solvers/wall_guard.hpp)
+  WallNormals<D> wall_normals_;
+  void update_wall_normals();  // from a search of the walls alone: they have no lists here
+  void guard_walls();
   double time_ = 0.0;
   long step_ = 0;
   StepStats stats_;

@@ -1,0 +1,179 @@
+#pragma once
+// The wall guard, shared by both methods: no fluid particle's centre crosses a wall surface.
+//
+// A wall's surface lies l0/2 in front of its first layer of wall particles, and a fluid
+// particle at its lattice place sits l0/2 in front of the surface. Nothing in I-MPS's pressure
+// term pushes back a particle that has gone past the surface: (3.13) reads a square lattice's
+// hole (0.71 l0 from four wall particles of like pressure) as open, a lone particle at a thin
+// front sees a wall at the free surface's zero pressure, and a particle thrown at the wall in
+// one implicit step can land among the dummies. After each step's positions, the guard puts
+// any fluid particle found behind the surface back on it and takes away its velocity into the
+// wall (relative to the wall's own). With n_s the unit normal of first-layer wall particle s
+// (pointing to the fluid), for the first-layer particles s within 2 l0 of fluid particle i,
+//   h_is = (x_i - x_s) . n_s,   t_is = |(x_i - x_s) - h_is n_s|   (height over s, offset along),
+// a particle over s (t_is below a reach of 0.6 l0 in 2D, 0.75 l0 in 3D: half the spacing
+// between two wall columns, the middle of a square lattice's hole) with h_is < l0/2 is behind
+// the surface; the lowest such s moves it, x_i += (l0/2 - h_is) n_s, and
+// u_i -= min(0, (u_i - u_s) . n_s) n_s; three passes settle an edge or a corner, where two walls'
+// surfaces meet. A particle in front of every surface is not touched, so the guard changes
+// nothing where no particle would have entered a wall. Members of a coarse-aggregate cluster
+// are left to the clusters' own contact (solvers/rigid_clusters.hpp), which moves whole bodies.
+//
+// The normals (WallNormals): where a first-layer particle has dummies behind it (I-MPS),
+// n_s = normalised sum_j (1 - r_sj / R)^2 (x_s - x_j) over the wall particles j within
+// R = 2 l0, exact on a flat wall and along the diagonal at an edge or corner; a wall of one
+// layer (WCSPH) takes the direction in which its first layer spreads least, without a sign,
+// which the fluid particle's side gives, and none at an edge, where WCSPH's repulsive wall
+// force acts alone (docs/walls.md).
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "core/vec.hpp"
+
+namespace freshflow {
+
+/// How far in front of the first wall layer a fluid centre is kept: the wall surface.
+inline constexpr double kWallGuardClearance = 0.5;  // spacings
+
+/// The first-layer wall particles' normals, pointing to the fluid; zero elsewhere.
+template <int D>
+struct WallNormals {
+  std::vector<Vec<D>> normal;
+  std::vector<std::uint8_t> oriented;  ///< 0: a one-layer wall's normal, its sign unknown
+
+  /// From `pairs(s)`, a range holding every particle within 2 l0 of wall particle s.
+  template <class Pairs>
+  void update(const Particles<D>& p, double spacing, Pairs&& pairs) {
+    using Mat = Eigen::Matrix<double, D, D>;
+    const double radius = 2.0 * spacing;
+    normal.assign(p.size(), Vec<D>::Zero());
+    oriented.assign(p.size(), 0);
+    for_each_index(p.size(), [&](std::size_t s) {
+      if (p.type[s] != ParticleType::Wall || p.wall_layer[s] != 0) return;
+      Vec<D> away = Vec<D>::Zero();
+      Mat spread = Mat::Zero();
+      bool dummies = false;
+      for (auto j : pairs(s)) {
+        if (!is_wall(p.type[j])) continue;
+        const Vec<D> r = p.position[s] - p.position[j];
+        const double d = r.norm();
+        if (d >= radius) continue;
+        const double w = (1.0 - d / radius) * (1.0 - d / radius);
+        away += w * r;
+        dummies = dummies || p.wall_layer[j] >= 1;
+        if (p.wall_layer[j] == 0) spread += w * r * r.transpose();
+      }
+      if (dummies) {
+        if (away.norm() > 0.0) normal[s] = away.normalized(), oriented[s] = 1;
+        return;
+      }
+      const Eigen::SelfAdjointEigenSolver<Mat> eigen(spread);
+      // An edge or a corner of a one-layer wall: no direction spreads least by far.
+      if (eigen.eigenvalues()[0] < 0.25 * eigen.eigenvalues()[1])
+        normal[s] = eigen.eigenvectors().col(0);
+    });
+  }
+};
+
+/// Puts the fluid particles behind a wall surface back on it (see above); `x` and `u` are the
+/// step's new positions and velocities, `pairs(i)` a range holding every particle within
+/// 2 l0 of i. Returns how many particles it moved.
+template <int D, class Pairs>
+std::size_t guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::vector<Vec<D>>& u,
+                        const WallNormals<D>& walls, double spacing, Pairs&& pairs) {
+  const double radius = 2.0 * spacing;
+  const double reach = (D == 2 ? 0.6 : 0.75) * spacing;
+  const double clearance = kWallGuardClearance * spacing;
+  std::vector<std::uint8_t> moved(p.size(), 0);
+  for_each_index(p.size(), [&](std::size_t i) {
+    if (p.type[i] != ParticleType::Fluid || p.body[i] >= 0) return;
+    for (int pass = 0; pass < 3; ++pass) {
+      double lowest = clearance;
+      std::size_t surface = p.size();
+      Vec<D> n = Vec<D>::Zero();
+      for (auto s : pairs(i)) {
+        if (walls.normal[s].isZero()) continue;
+        const Vec<D> r = x[i] - x[s];
+        if (r.squaredNorm() >= radius * radius) continue;
+        Vec<D> ns = walls.normal[s];
+        double h = r.dot(ns);
+        if (!walls.oriented[s] && h < 0.0) ns = -ns, h = -h;  // the fluid's side of one layer
+        if (r.squaredNorm() - h * h < reach * reach && h < lowest) lowest = h, surface = s, n = ns;
+      }
+      if (surface == p.size()) break;
+      x[i] += (clearance - lowest) * n;
+      const double inward = (u[i] - u[surface]).dot(n);
+      if (inward < 0.0) u[i] -= inward * n;
+      moved[i] = 1;
+    }
+  });
+  std::size_t count = 0;
+  for (auto m : moved) count += m;
+  return count;
+}
+
+/// Fluid particles closer than one spacing to a dummy wall particle (wall layer >= 1): past the
+/// first layer's plane, inside the wall. Legitimately the nearest dummy is 1.5 l0 away or more
+/// (2 l0 below a fluid particle at its lattice place). The check behind the guard, and the
+/// warning where the guard is off.
+template <int D, class Neighbours>
+std::size_t count_inside_walls(const Particles<D>& p, const std::vector<Vec<D>>& x, double spacing,
+                               Neighbours&& neighbours) {
+  std::vector<std::uint8_t> inside(p.size(), 0);
+  for_each_index(p.size(), [&](std::size_t i) {
+    if (p.type[i] != ParticleType::Fluid) return;
+    for (auto j : neighbours(i))
+      if (is_wall(p.type[j]) && p.wall_layer[j] >= 1 &&
+          (x[i] - x[j]).squaredNorm() < spacing * spacing) {
+        inside[i] = 1;
+        return;
+      }
+  });
+  std::size_t count = 0;
+  for (auto v : inside) count += v;
+  return count;
+}
+
+/// What the guard did over a run, or, with the guard off (`wall.guard = false`), how many
+/// particles went inside a wall: the run's warning.
+struct WallGuardRecord {
+  bool guarding = true;
+  std::size_t most_at_once = 0;
+  std::size_t total = 0;     ///< particle-steps
+  double first_time = -1.0;  ///< s; < 0: never
+
+  void note(std::size_t count, double time) {
+    if (count == 0) return;
+    if (first_time < 0.0) first_time = time;
+    most_at_once = std::max(most_at_once, count);
+    total += count;
+  }
+
+  std::vector<std::string> warnings() const {
+    if (first_time < 0.0) return {};
+    if (guarding)
+      return {fmt::format(
+          "the wall guard put fluid particles back on a wall surface {} time(s), at most {} in "
+          "one step, the first at t = {:.4g} s: they were thrown at a wall, and the flow near "
+          "them is under-resolved (docs/walls.md)",
+          total, most_at_once, first_time)};
+    return {fmt::format(
+        "{} fluid particle(s) went inside a wall (past its first layer, within one spacing of a "
+        "dummy wall particle), the first at t = {:.4g} s: the flow near them is not to be "
+        "trusted, and a stop rule may read their motion (wall.guard = false; docs/walls.md)",
+        most_at_once, first_time)};
+  }
+};
+
+}  // namespace freshflow
