@@ -46,6 +46,13 @@ namespace freshflow {
 /// How far in front of the first wall layer a fluid centre is kept: the wall surface.
 inline constexpr double kWallGuardClearance = 0.5;  // spacings
 
+/// What the guard did in one step: how many particles it moved, and from how far behind a
+/// surface the deepest came (spacings).
+struct WallGuardStep {
+  std::size_t moved = 0;
+  double deepest = 0.0;
+};
+
 /// The first-layer wall particles' normals, pointing to the fluid; zero elsewhere.
 template <int D>
 struct WallNormals {
@@ -88,14 +95,14 @@ struct WallNormals {
 
 /// Puts the fluid particles behind a wall surface back on it (see above); `x` and `u` are the
 /// step's new positions and velocities, `pairs(i)` a range holding every particle within
-/// 2 l0 of i. Returns how many particles it moved.
+/// 2 l0 of i.
 template <int D, class Pairs>
-std::size_t guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::vector<Vec<D>>& u,
-                        const WallNormals<D>& walls, double spacing, Pairs&& pairs) {
+WallGuardStep guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::vector<Vec<D>>& u,
+                          const WallNormals<D>& walls, double spacing, Pairs&& pairs) {
   const double radius = 2.0 * spacing;
   const double reach = (D == 2 ? 0.6 : 0.75) * spacing;
   const double clearance = kWallGuardClearance * spacing;
-  std::vector<std::uint8_t> moved(p.size(), 0);
+  std::vector<double> depth(p.size(), 0.0);  // > 0: moved, from this far behind a surface
   for_each_index(p.size(), [&](std::size_t i) {
     if (p.type[i] != ParticleType::Fluid || p.body[i] >= 0) return;
     for (int pass = 0; pass < 3; ++pass) {
@@ -115,12 +122,13 @@ std::size_t guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::vect
       x[i] += (clearance - lowest) * n;
       const double inward = (u[i] - u[surface]).dot(n);
       if (inward < 0.0) u[i] -= inward * n;
-      moved[i] = 1;
+      depth[i] = std::max(depth[i], clearance - lowest);
     }
   });
-  std::size_t count = 0;
-  for (auto m : moved) count += m;
-  return count;
+  WallGuardStep step;
+  for (double d : depth)
+    if (d > 0.0) ++step.moved, step.deepest = std::max(step.deepest, d / spacing);
+  return step;
 }
 
 /// Fluid particles closer than one spacing to a dummy wall particle (wall layer >= 1): past the
@@ -151,23 +159,25 @@ struct WallGuardRecord {
   bool guarding = true;
   std::size_t most_at_once = 0;
   std::size_t total = 0;     ///< particle-steps
+  double deepest = 0.0;      ///< spacings behind a surface, the guard's deepest catch
   double first_time = -1.0;  ///< s; < 0: never
 
-  void note(std::size_t count, double time) {
-    if (count == 0) return;
+  void note(WallGuardStep step, double time) {
+    if (step.moved == 0) return;
     if (first_time < 0.0) first_time = time;
-    most_at_once = std::max(most_at_once, count);
-    total += count;
+    most_at_once = std::max(most_at_once, step.moved);
+    total += step.moved;
+    deepest = std::max(deepest, step.deepest);
   }
 
   std::vector<std::string> warnings() const {
     if (first_time < 0.0) return {};
     if (guarding)
       return {fmt::format(
-          "the wall guard put fluid particles back on a wall surface {} time(s), at most {} in "
-          "one step, the first at t = {:.4g} s: they were thrown at a wall, and the flow near "
-          "them is under-resolved (docs/walls.md)",
-          total, most_at_once, first_time)};
+          "the wall guard put fluid particles that had crossed a wall surface back on it {} "
+          "time(s), at most {} in one step, the deepest {:.2g} spacings behind it, the first at "
+          "t = {:.4g} s: the flow next to the wall is not resolved there (docs/walls.md)",
+          total, most_at_once, deepest, first_time)};
     return {fmt::format(
         "{} fluid particle(s) went inside a wall (past its first layer, within one spacing of a "
         "dummy wall particle), the first at t = {:.4g} s: the flow near them is not to be "

@@ -43,7 +43,7 @@ std::size_t lowest_fluid(const Particles<D>& p, double x) {
 
 /// Runs the guard once with every pair within 2.1 l0 (a brute-force neighbour list).
 template <int D>
-std::size_t guard_once(Particles<D>& p, double l0) {
+WallGuardStep guard_step(Particles<D>& p, double l0) {
   const auto all = [&](std::size_t i) {
     std::vector<std::size_t> near;
     for (std::size_t j = 0; j < p.size(); ++j)
@@ -53,6 +53,11 @@ std::size_t guard_once(Particles<D>& p, double l0) {
   WallNormals<D> normals;
   normals.update(p, l0, all);
   return guard_walls(p, p.position, p.velocity, normals, l0, all);
+}
+
+template <int D>
+std::size_t guard_once(Particles<D>& p, double l0) {  // how many it moved
+  return guard_step(p, l0).moved;
 }
 
 /// How far a fluid centre got behind the box's surfaces (the floor y = 0, the side walls x = 0
@@ -80,6 +85,12 @@ TEST(WallGuard, LeavesTheLatticeAloneAndPutsAParticleBehindTheFloorOnItsSurface)
   const std::size_t i = lowest_fluid(p, 0.04);  // at (0.045, 0.005)
   p.position[i] = Vec<2>(0.04, -0.3 * l0);      // between two first-layer columns, behind
   p.velocity[i] = Vec<2>(0.2, -1.0);            // sliding and thrown at the floor
+  {
+    auto q = p;
+    const auto step = guard_step(q, l0);
+    EXPECT_EQ(step.moved, 1u);
+    EXPECT_NEAR(step.deepest, 0.3, 1e-12);  // spacings behind the surface
+  }
   EXPECT_EQ(guard_once(p, l0), 1u);
   EXPECT_NEAR(p.position[i][1], 0.0, 1e-12);  // on the surface, straight up
   EXPECT_NEAR(p.position[i][0], 0.04, 1e-12);

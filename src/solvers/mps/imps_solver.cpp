@@ -371,7 +371,7 @@ void ImpsSolver<D>::step() {
   time_ += config_.run.time_step;
   if (!config_.run.wall_guard) {
     const auto near = [this](std::size_t i) { return search_.near_neighbors(i); };
-    walls_.note(count_inside_walls(particles_, particles_.position, config_.run.spacing, near),
+    walls_.note({count_inside_walls(particles_, particles_.position, config_.run.spacing, near)},
                 time_);
   }
   ++step_;
