@@ -6,18 +6,23 @@
 // term pushes back a particle that has gone past the surface: (3.13) reads a square lattice's
 // hole (0.71 l0 from four wall particles of like pressure) as open, a lone particle at a thin
 // front sees a wall at the free surface's zero pressure, and a particle thrown at the wall in
-// one implicit step can land among the dummies. After each step's positions, the guard puts
-// any fluid particle found behind the surface back on it and takes away its velocity into the
-// wall (relative to the wall's own). With n_s the unit normal of first-layer wall particle s
+// one implicit step can land among the dummies. After each step's positions, the guard moves
+// any fluid particle found behind the surface out along the wall's normal, to the surface (in
+// 3D also at least 0.8 l0 from the first-layer wall particles), and takes away its velocity into
+// the wall (relative to the wall's own). With n_s the unit normal of first-layer wall particle s
 // (pointing to the fluid), for the first-layer particles s within 2 l0 of fluid particle i,
 //   h_is = (x_i - x_s) . n_s,   t_is = |(x_i - x_s) - h_is n_s|   (height over s, offset along),
-// a particle over s (t_is below a reach of 0.6 l0 in 2D, 0.75 l0 in 3D: half the spacing
-// between two wall columns, the middle of a square lattice's hole) with h_is < l0/2 is behind
-// the surface; the lowest such s moves it, x_i += (l0/2 - h_is) n_s, and
-// u_i -= min(0, (u_i - u_s) . n_s) n_s; three passes settle an edge or a corner, where two walls'
-// surfaces meet. A particle in front of every surface is not touched, so the guard changes
-// nothing where no particle would have entered a wall. Members of a coarse-aggregate cluster
-// are left to the clusters' own contact (solvers/rigid_clusters.hpp), which moves whole bodies.
+// the least height over s is
+//   H(t) = max(l0/2 if t < reach, sqrt(c^2 - t^2) if t < c),   c = 0.8 l0 in 3D, 0 in 2D,
+// the surface within a reach of 0.6 l0 in 2D, 0.75 l0 in 3D (half the spacing between two wall
+// columns, the middle of a square lattice's hole), and in 3D c from s itself, so that a particle
+// put back does not sit l0/2 straight over a wall particle, where the number density and the
+// next pressure would kick it off the wall (kWallParticleClearance3d). The s with the largest
+// shortfall moves it, x_i += (H - h_is) n_s, u_i -= min(0, (u_i - u_s) . n_s) n_s; three passes
+// settle an edge or a corner, where two walls meet. A particle in front of every surface (h_is >=
+// l0/2 for every s within the reach) is not touched, so the guard changes nothing where no particle
+// would have entered a wall. Members of a coarse-aggregate cluster are left to the clusters' own
+// contact (solvers/rigid_clusters.hpp), which moves whole bodies.
 //
 // The normals (WallNormals): where a first-layer particle has dummies behind it (I-MPS),
 // n_s = normalised sum_j (1 - r_sj / R)^2 (x_s - x_j) over the wall particles j within
@@ -45,6 +50,14 @@ namespace freshflow {
 
 /// How far in front of the first wall layer a fluid centre is kept: the wall surface.
 inline constexpr double kWallGuardClearance = 0.5;  // spacings
+/// How near a fluid centre put back may come to a first-layer wall particle, in 3D: on the plane
+/// surface straight over a wall particle it would sit l0/2 from it, where that one neighbour
+/// weighs w = re/r - 1 = 3.2 in the number density against the lattice's 1.1, and the next
+/// pressure throws it off the wall (the 3D L-flow's creeping front: kicks to 0.3 m/s, then a
+/// particle out of the box at 9.41 s); at 0.8 l0 it weighs 1.6, 3.5 % of n0 in 3D. In 2D the
+/// raised surface made particles sliding over the wall columns ride up into the first fluid
+/// row, and the L-flow failed (series 3 at 1.41 s), so 2D keeps the plane (docs/walls.md).
+inline constexpr double kWallParticleClearance3d = 0.8;  // spacings
 
 /// What the guard did in one step: how many particles it moved, and from how far behind a
 /// surface the deepest came (spacings).
@@ -101,12 +114,25 @@ WallGuardStep guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::ve
                           const WallNormals<D>& walls, double spacing, Pairs&& pairs) {
   const double radius = 2.0 * spacing;
   const double reach = (D == 2 ? 0.6 : 0.75) * spacing;
-  const double clearance = kWallGuardClearance * spacing;
-  std::vector<double> depth(p.size(), 0.0);  // > 0: moved, from this far behind a surface
+  const double surface_height = kWallGuardClearance * spacing;
+  const double nearest = (D == 3 ? kWallParticleClearance3d : 0.0) * spacing;
+  std::vector<double> depth(p.size(), -1.0);  // >= 0: moved; how far behind the surface it was
+  const auto behind_a_surface = [&](std::size_t i) {
+    for (auto s : pairs(i)) {
+      if (walls.normal[s].isZero()) continue;
+      const Vec<D> r = x[i] - x[s];
+      if (r.squaredNorm() >= radius * radius) continue;
+      const double h =
+          walls.oriented[s] ? r.dot(walls.normal[s]) : std::abs(r.dot(walls.normal[s]));
+      if (h < surface_height && r.squaredNorm() - h * h < reach * reach) return true;
+    }
+    return false;
+  };
   for_each_index(p.size(), [&](std::size_t i) {
     if (p.type[i] != ParticleType::Fluid || p.body[i] >= 0) return;
-    for (int pass = 0; pass < 3; ++pass) {
-      double lowest = clearance;
+    // Only a particle behind a surface is moved; where to, the clearance from s too decides.
+    for (int pass = 0; pass < 3 && (pass > 0 || behind_a_surface(i)); ++pass) {
+      double worst = 0.0, lowest = std::numeric_limits<double>::infinity();
       std::size_t surface = p.size();
       Vec<D> n = Vec<D>::Zero();
       for (auto s : pairs(i)) {
@@ -116,18 +142,24 @@ WallGuardStep guard_walls(const Particles<D>& p, std::vector<Vec<D>>& x, std::ve
         Vec<D> ns = walls.normal[s];
         double h = r.dot(ns);
         if (!walls.oriented[s] && h < 0.0) ns = -ns, h = -h;  // the fluid's side of one layer
-        if (r.squaredNorm() - h * h < reach * reach && h < lowest) lowest = h, surface = s, n = ns;
+        const double t2 = std::max(0.0, r.squaredNorm() - h * h);
+        // The least height over s: the surface within the reach, and the distance from s.
+        if (t2 >= reach * reach && t2 >= nearest * nearest) continue;  // not over s
+        double least = t2 < reach * reach ? surface_height : 0.0;
+        if (t2 < nearest * nearest) least = std::max(least, std::sqrt(nearest * nearest - t2));
+        if (t2 < reach * reach) lowest = std::min(lowest, h);
+        if (least - h > worst) worst = least - h, surface = s, n = ns;
       }
       if (surface == p.size()) break;
-      x[i] += (clearance - lowest) * n;
+      x[i] += worst * n;
       const double inward = (u[i] - u[surface]).dot(n);
       if (inward < 0.0) u[i] -= inward * n;
-      depth[i] = std::max(depth[i], clearance - lowest);
+      if (pass == 0) depth[i] = std::max(0.0, surface_height - lowest);
     }
   });
   WallGuardStep step;
   for (double d : depth)
-    if (d > 0.0) ++step.moved, step.deepest = std::max(step.deepest, d / spacing);
+    if (d >= 0.0) ++step.moved, step.deepest = std::max(step.deepest, d / spacing);
   return step;
 }
 

@@ -1,17 +1,18 @@
 // The wall guard (solvers/wall_guard.hpp): no fluid centre behind a wall surface.
 //
 // On a hand-made box its action is exact: a particle in front of the surface is not touched, one
-// behind it (between two wall columns, in a square lattice's hole, among the dummies) is put on
-// it with its velocity into the wall removed and its velocity along the wall kept, and a particle
-// deep in a corner is left alone. In the solvers, fluid thrown at a slipping floor at the pipe's
-// and the L-flow's conditions goes inside the wall with the guard off, and never past the
-// surface with it on, by both methods, in 2D and 3D.
+// behind it (between two wall columns, in a square lattice's hole) is put on it with its velocity
+// into the wall removed and its velocity along the wall kept (in 3D, straight over a wall
+// particle, 0.8 l0 from it), and a particle deep in a corner is left alone. In the solvers, fluid
+// thrown at a slipping floor at the pipe's and the L-flow's conditions goes inside the wall with
+// the guard off, and never past the surface with it on, by both methods, in 2D and 3D.
 
 #include "solvers/wall_guard.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 
@@ -92,7 +93,8 @@ TEST(WallGuard, LeavesTheLatticeAloneAndPutsAParticleBehindTheFloorOnItsSurface)
     EXPECT_NEAR(step.deepest, 0.3, 1e-12);  // spacings behind the surface
   }
   EXPECT_EQ(guard_once(p, l0), 1u);
-  EXPECT_NEAR(p.position[i][1], 0.0, 1e-12);  // on the surface, straight up
+  // Straight up onto the surface, l0/sqrt(2) from the two wall particles l0/2 to either side.
+  EXPECT_NEAR(p.position[i][1], 0.0, 1e-12);
   EXPECT_NEAR(p.position[i][0], 0.04, 1e-12);
   EXPECT_NEAR(p.velocity[i][1], 0.0, 1e-12);  // no speed into the wall
   EXPECT_NEAR(p.velocity[i][0], 0.2, 1e-12);  // the sliding kept
@@ -126,6 +128,11 @@ TEST(WallGuard, PutsAParticleInASquareLatticesHoleBackOnTheSurface) {
   EXPECT_NEAR(p.position[i][2], 0.0, 1e-12);
   EXPECT_NEAR(p.position[i][0], 0.03, 1e-12);
   EXPECT_NEAR(p.position[i][1], 0.03, 1e-12);
+  // Straight over a wall particle, 0.2 l0 behind the surface: out to 0.8 l0 from it, not onto
+  // the surface l0/2 from it (kWallParticleClearance3d).
+  p.position[i] = Vec<3>(0.035, 0.035, -0.2 * l0);
+  EXPECT_EQ(guard_once(p, l0), 1u);
+  EXPECT_NEAR(p.position[i][2], 0.3 * l0, 1e-12);
 }
 
 /// A column at rest: no warning. One of its particles moved past the floor's first layer: the
