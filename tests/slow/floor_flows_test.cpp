@@ -59,5 +59,23 @@ TEST(FloorFlowsSlow, BinghamCollapseStopsAtTheShallowDeposit) {
   EXPECT_FALSE(s["reached_end"].get<bool>());
 }
 
+TEST(FloorFlowsSlow, BinghamCollapseInAChannelStopsAtTheChannelsDeposit) {
+  // 3D, between no-slip side walls 0.04 m apart: the channel's deposit (the LCPC box's shallow
+  // theory) by the same criteria after about 20 of its viscous times (measured: front 0.2047 m
+  // against 0.2195 m, -6.8 %; back height 0.0491 m against 0.0483 m, +1.7 %; stopped at 6.67 s).
+  testing::ScratchDir scratch("bingham_collapse_channel");
+  const auto s = run_case("cases/verification/bingham_collapse_channel.toml", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  const double runout = s["theory"]["runout_m"].get<double>();
+  const double front = s["front_position_m"].get<double>();
+  EXPECT_GT(s["simulated_time_s"].get<double>(), 9.5 * s["theory"]["viscous_time_s"].get<double>());
+  EXPECT_NEAR(front / runout, 1.0, 0.15);
+  EXPECT_LE(front, runout + 0.5 * 0.004);
+  EXPECT_NEAR(s["back_height_m"].get<double>() / s["theory"]["back_height_m"].get<double>(), 1.0,
+              0.10);
+  EXPECT_FALSE(s["stop_time_s"].is_null());
+  EXPECT_FALSE(s["reached_end"].get<bool>());
+}
+
 }  // namespace
 }  // namespace freshflow
