@@ -41,12 +41,11 @@ TEST(FloorFlowsSlow, ViscousCurrentFollowsHuppertOnceLongAndThin) {
   EXPECT_EQ(compared, 2) << "the current did not become long and thin enough";
 }
 
-TEST(FloorFlowsSlow, BinghamCollapseStopsAtTheShallowDeposit) {
-  // After 16 s (10 viscous times mu_b x_f^2 / (rho g h(0)^3)): the run-out within 15 % of x_f
-  // and never beyond it by more than half a spacing (the slow approach comes from below), the
-  // height at the back wall within 10 % of h(0), and the flow stopped by the stop rule.
-  testing::ScratchDir scratch("bingham_collapse");
-  const auto s = run_case("cases/verification/bingham_collapse.toml", scratch);
+/// The deposit's criteria: after about 10 viscous times mu_b x_f^2 / (rho g h(0)^3), the run-out
+/// within 15 % of x_f and never beyond it by more than half a spacing (the slow approach comes
+/// from below), the height at the back wall within 10 % of h(0), and the flow stopped by the
+/// stop rule.
+void expect_the_deposit(const nlohmann::json& s) {
   ASSERT_EQ(s["status"], "finished");
   const double runout = s["theory"]["runout_m"].get<double>();
   const double front = s["front_position_m"].get<double>();
@@ -59,22 +58,17 @@ TEST(FloorFlowsSlow, BinghamCollapseStopsAtTheShallowDeposit) {
   EXPECT_FALSE(s["reached_end"].get<bool>());
 }
 
+TEST(FloorFlowsSlow, BinghamCollapseStopsAtTheShallowDeposit) {
+  testing::ScratchDir scratch("bingham_collapse");  // 2D, 16 s: 10 viscous times
+  expect_the_deposit(run_case("cases/verification/bingham_collapse.toml", scratch));
+}
+
 TEST(FloorFlowsSlow, BinghamCollapseInAChannelStopsAtTheChannelsDeposit) {
   // 3D, between no-slip side walls 0.04 m apart: the channel's deposit (the LCPC box's shallow
-  // theory) by the same criteria after about 20 of its viscous times (measured: front 0.2047 m
-  // against 0.2195 m, -6.8 %; back height 0.0491 m against 0.0483 m, +1.7 %; stopped at 6.67 s).
+  // theory) after about 20 of its viscous times (measured: front 0.2047 m against 0.2195 m,
+  // -6.8 %; back height 0.0491 m against 0.0483 m, +1.7 %; stopped at 6.67 s).
   testing::ScratchDir scratch("bingham_collapse_channel");
-  const auto s = run_case("cases/verification/bingham_collapse_channel.toml", scratch);
-  ASSERT_EQ(s["status"], "finished");
-  const double runout = s["theory"]["runout_m"].get<double>();
-  const double front = s["front_position_m"].get<double>();
-  EXPECT_GT(s["simulated_time_s"].get<double>(), 9.5 * s["theory"]["viscous_time_s"].get<double>());
-  EXPECT_NEAR(front / runout, 1.0, 0.15);
-  EXPECT_LE(front, runout + 0.5 * 0.004);
-  EXPECT_NEAR(s["back_height_m"].get<double>() / s["theory"]["back_height_m"].get<double>(), 1.0,
-              0.10);
-  EXPECT_FALSE(s["stop_time_s"].is_null());
-  EXPECT_FALSE(s["reached_end"].get<bool>());
+  expect_the_deposit(run_case("cases/verification/bingham_collapse_channel.toml", scratch));
 }
 
 }  // namespace
