@@ -245,25 +245,27 @@ double thrown_at_the_floor(const std::string& method, const SlipCase& c, bool gu
   return deepest;
 }
 
-// With the guard off, the lone particles end up behind the floor's surface at these throws (2D:
-// 0.08 l0 at both; 3D: 0.48 l0 at the pipe's, 0.25 l0 at the L-flow's, nearly at the first
-// layer); with it on, none ever crosses (round-off: 1e-15 l0).
-TEST(WallGuard, LoneParticlesThrownAtASlippingFloorStayInFrontOfItUnderImps) {
+/// At the pipe's throw (0.1 l0 a step) and the L-flow's (0.03 l0), `steps` steps of I-MPS: with
+/// the guard off a particle gets at least `entered` spacings behind the floor's surface, with it
+/// on none crosses.
+template <int D>
+void expect_entered_without_and_held_with(int steps, double entered) {
   for (const auto& [c, throw_spacings] : {std::pair{kPipe, 0.1}, std::pair{kLFlow, 0.03}}) {
-    EXPECT_GT(thrown_at_the_floor<2>("imps", c, false, throw_spacings, 60), 0.05 * c.spacing)
+    EXPECT_GT(thrown_at_the_floor<D>("imps", c, false, throw_spacings, steps), entered * c.spacing)
         << c.name;
-    EXPECT_LT(thrown_at_the_floor<2>("imps", c, true, throw_spacings, 60), 1e-12 * c.spacing)
+    EXPECT_LT(thrown_at_the_floor<D>("imps", c, true, throw_spacings, steps), 1e-12 * c.spacing)
         << c.name;
   }
 }
 
+// With the guard off the lone particles end up behind the floor's surface (2D: 0.08 l0 at both
+// throws; 3D: 0.48 l0 at the pipe's, 0.25 l0 at the L-flow's, nearly at the first layer).
+TEST(WallGuard, LoneParticlesThrownAtASlippingFloorStayInFrontOfItUnderImps) {
+  expect_entered_without_and_held_with<2>(60, 0.05);
+}
+
 TEST(WallGuard, LoneParticlesSlidingOverASquareLatticeStayOutOfItsHolesIn3D) {
-  for (const auto& [c, throw_spacings] : {std::pair{kPipe, 0.1}, std::pair{kLFlow, 0.03}}) {
-    EXPECT_GT(thrown_at_the_floor<3>("imps", c, false, throw_spacings, 40), 0.2 * c.spacing)
-        << c.name;
-    EXPECT_LT(thrown_at_the_floor<3>("imps", c, true, throw_spacings, 40), 1e-12 * c.spacing)
-        << c.name;
-  }
+  expect_entered_without_and_held_with<3>(40, 0.2);
 }
 
 // WCSPH's repulsive wall force holds the same throws by itself; the guard is its backstop.
