@@ -68,6 +68,10 @@ SphParams read_sph(CaseReader& r) {
       r.real("sph.viscous_number", p.viscous_number, Limits::above_up_to(0.0, 1.0), "");
   p.shepard_interval =
       static_cast<int>(r.integer("sph.shepard_interval", p.shepard_interval, 0, 1000000));
+  p.extrapolated_walls =
+      r.choice("sph.walls", "repulsive", {"repulsive", "extrapolated"}) == "extrapolated";
+  p.lattice_normalised_gradient =
+      r.choice("sph.gradient_normalisation", "none", {"none", "lattice"}) == "lattice";
   p.wall_strength = r.real("sph.wall_strength", p.wall_strength, Limits::non_negative(), "m2/s2");
   p.wall_cutoff =
       r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
@@ -190,7 +194,8 @@ CaseContext context(const CaseConfig& c) {
   if (c.aggregate) context.aggregate = c.aggregate->material;
   if (c.aggregate && c.aggregate->fill) context.aggregate_fill = *c.aggregate->fill;
   if (c.run.method == "wcsph")
-    context.wall_layers = 1;
+    context.wall_layers =
+        c.sph.extrapolated_walls ? wall_layers_for(2.0 * c.sph.smoothing_length) : 1;
   else
     context.wall_layers = wall_layers_for(std::max(
         {c.mps.number_density_radius, c.mps.laplacian_radius, c.mps.pressure_laplacian_radius}));
@@ -226,6 +231,11 @@ CaseConfig read_case(CaseReader& reader) {
   c.mps.no_slip_ghosts = choose_no_slip_ghosts(
       reader.choice("mps.no_slip_ghosts", "auto", {"auto", "lagged", "implicit"}), c);
   c.sph = read_sph(reader);
+  if (c.sph.extrapolated_walls && c.wall.active())
+    throw InputError("sph.walls",
+                     "\"extrapolated\" is for no-slip walls; with wall.slip the slipping walls "
+                     "keep their own treatment (docs/wcsph.md): use sph.walls = \"repulsive\" or "
+                     "wall.slip = \"none\"");
   // Implicit ghosts make the I-MPS viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
   // WCSPH's implicit viscosity is symmetric (implicit_viscous_step.hpp).
   const bool symmetric_viscosity =

@@ -21,14 +21,14 @@ nlohmann::json run_wcsph(const std::string& file, const std::string& extra,
   return testing::run_case_summary(file, "--set run.method=wcsph " + extra, scratch);
 }
 
-TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {
-  // 2D, l0 = 10 mm, 1 s (docs/wcsph.md: -1.6 % after 2 s, +0.7 % after 1 s).
+TEST(WcsphColumn, BottomPressureWithinTwoPercentAndStepsLandOnOutputs) {
+  // 2D, l0 = 10 mm, 1 s, the case's extrapolated walls (docs/wcsph.md: +0.9 % from 0.1 s on).
   ScratchDir scratch("wcsph_column");
   const auto s =
       run_wcsph("cases/verification/hydrostatic_column.toml", "--set run.end_time=1.0", scratch);
   ASSERT_EQ(s["status"], "finished");
   const double p = s["bottom_pressure_pa"], theory = s["theory"]["bottom_pressure_pa"];
-  EXPECT_NEAR(p, theory, 0.05 * theory);
+  EXPECT_NEAR(p, theory, 0.02 * theory);
   EXPECT_EQ(s["simulated_time_s"].get<double>(), 1.0);
   const double mean = s["time_step_s"], smallest = s["time_step_min_s"];
   EXPECT_LE(smallest, mean);
@@ -43,6 +43,29 @@ TEST(WcsphColumn, BottomPressureWithinFivePercentAndStepsLandOnOutputs) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(scratch / "run" / "vtk"),
                           std::filesystem::directory_iterator{}),
             11);
+}
+
+TEST(WcsphColumn, AnotherSizeHoldsItsBottomPressureFromHalfASecondOn) {
+  // A column of 0.1 x 0.2 m (the case's is 0.06 x 0.3 m), 2 s: every step from 0.5 s on within
+  // 2 % of rho g (H - l0/2) (measured +0.92 % over 5 s, steady; with the thesis's repulsive wall
+  // the same column swings from -6 % to +19 %, docs/wcsph.md). The drift stays under half a
+  // spacing (0.33 spacings after 5 s).
+  ScratchDir scratch("wcsph_column_other");
+  const auto s =
+      run_wcsph("cases/verification/hydrostatic_column.toml",
+                "--set run.end_time=2.0 --set column.width=0.1 --set column.height=0.2", scratch);
+  ASSERT_EQ(s["status"], "finished");
+  const double theory = s["theory"]["bottom_pressure_pa"];
+  EXPECT_NEAR(theory, 2065.0 * 9.81 * 0.195, 1e-6 * theory);
+  int checked = 0;
+  for (const auto& [t, p] :
+       testing::read_series(scratch / "run" / "timeseries.csv", "bottom_pressure_pa")) {
+    if (t < 0.5) continue;
+    EXPECT_NEAR(p, theory, 0.02 * theory) << "t = " << t;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LT(s["max_drift_spacings"].get<double>(), 0.5);
 }
 
 TEST(WcsphDamBreak, WaterFrontFollowsMartinAndMoyceAndWarns) {

@@ -171,6 +171,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"tait_gamma_below_one", "sph.gamma=0.5", "sph.gamma"},
         BadCase{"unknown_viscous_integration", "sph.viscous_integration=semi",
                 "sph.viscous_integration"},
+        BadCase{"unknown_sph_walls", "sph.walls=ghost", "sph.walls"},
+        BadCase{"unknown_gradient_normalisation", "sph.gradient_normalisation=full",
+                "sph.gradient_normalisation"},
+        BadCase{"extrapolated_walls_with_slip",
+                "[run]\nmethod = \"wcsph\"\nspacing = 0.01\ntime_step = 0.002\nend_time = 0.01\n"
+                "[material]\ndensity = 1000.0\nplastic_viscosity = 1.0\n[geometry]\n"
+                "kind = \"column\"\n[column]\nwidth = 0.06\nheight = 0.1\n[sph]\n"
+                "walls = \"extrapolated\"\n[wall]\nslip = \"free\"\n",
+                "sph.walls"},
         BadCase{"implicit_wcsph_viscosity_by_bicgstab",
                 "[run]\nmethod = \"wcsph\"\nspacing = 0.01\ntime_step = 0.002\nend_time = 0.01\n"
                 "[material]\ndensity = 1000.0\nplastic_viscosity = 1.0\n[geometry]\n"

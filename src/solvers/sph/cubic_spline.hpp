@@ -7,6 +7,7 @@
 // sigma_2 = 10/(7 pi h^2) (the thesis's Table 3.1; (3.2) prints 1/(4 pi h^2), a misprint) and
 // sigma_3 = 1/(pi h^3), so that the kernel integrates to 1 in d dimensions.
 
+#include <cmath>
 #include <numbers>
 
 #include "core/vec.hpp"
@@ -16,7 +17,8 @@ namespace freshflow {
 template <int D>
 struct CubicSpline {
   static_assert(D == 2 || D == 3);
-  double h;  ///< smoothing length (m)
+  double h;                     ///< smoothing length (m)
+  double gradient_scale = 1.0;  ///< 1 / lattice_gradient_moment() when normalised, else 1
 
   explicit CubicSpline(double smoothing_length) : h(smoothing_length) {}
 
@@ -49,8 +51,29 @@ struct CubicSpline {
   Vec<D> gradient(const Vec<D>& r_ij) const {
     const double r = r_ij.norm();
     if (r <= 0.0) return Vec<D>::Zero();
-    return (derivative(r) / r) * r_ij;
+    return (gradient_scale * derivative(r) / r) * r_ij;
   }
 };
+
+/// m = (1/d) sum_k V (-dW/dr)(|s_k|) |s_k| over the lattice offsets s_k = k l0 (k != 0) within
+/// the support, V = l0^d: the SPH gradient sum_j V (f_j - f_i) grad_i W_ij of a linear field f
+/// on the full lattice is m grad f (1 in the continuum; 0.9908 in 2D and 0.9817 in 3D at
+/// h = 1.2 l0). Dividing grad W by it makes the pressure gradient, the continuity equation and
+/// the viscous Laplacian exact on the lattice the particles start on (docs/wcsph.md).
+template <int D>
+double lattice_gradient_moment(const CubicSpline<D>& kernel, double spacing) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / spacing));
+  const double volume = std::pow(spacing, D);
+  double sum = 0.0;
+  IVec<D> k = IVec<D>::Constant(-reach);
+  while (true) {
+    const double r = (k.template cast<double>() * spacing).norm();
+    if (r > 0.0) sum -= volume * kernel.derivative(r) * r;
+    int a = 0;
+    while (a < D && ++k[a] > reach) k[a++] = -reach;
+    if (a == D) break;
+  }
+  return sum / D;
+}
 
 }  // namespace freshflow

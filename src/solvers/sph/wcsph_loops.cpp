@@ -20,16 +20,22 @@ template <int D>
 void WcsphSolver<D>::shepard_filter() {
   const auto& x = particles_.position;
   const auto& type = particles_.type;
+  const auto& slipping = slip_.slipping();
+  const bool extrapolated = config_.sph.extrapolated_walls;  // walls with their own density
   std::vector<double> filtered = density_;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!is_fluid(type[i])) return;
     const double w0 = kernel_.value(0.0);
     double num = mass_[i] * w0, den = mass_[i] / density_[i] * w0;
     for (auto j : search_.neighbors(i)) {
-      if (!is_fluid(type[j])) continue;
+      const bool fluid = is_fluid(type[j]);
+      if (!fluid && !(extrapolated && takes_part(type[j]) && (slipping.empty() || !slipping[j])))
+        continue;
       const double w = kernel_.value((x[i] - x[j]).norm());
+      const double rho_j =
+          fluid ? density_[j] : eos_[particles_.material[j]].density(particles_.pressure[j]);
       num += mass_[j] * w;
-      den += mass_[j] / density_[j] * w;
+      den += mass_[j] / rho_j * w;
     }
     filtered[i] = num / den;
   });
@@ -53,12 +59,16 @@ void WcsphSolver<D>::rates() {
     Mat moment = Mat::Zero(), flux = Mat::Zero();
     double drho = 0.0;
     for (auto j : search_.neighbors(i)) {
-      if (!is_fluid(type[j]) && !is_repulsive_wall(type[j])) continue;
+      if (!takes_part(type[j])) continue;
       if (!slipping.empty() && slipping[j]) continue;
       const Vec<D> r_ij = x[i] - x[j];
       const Vec<D> grad = kernel_.gradient(r_ij);
       const Vec<D> u_ij = u[i] - u[j];
-      if (is_fluid(type[j])) drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
+      if (!is_fluid(type[j])) {  // extrapolated walls carry mass, moving at their velocity
+        if (config_.sph.extrapolated_walls) drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
+      } else {
+        drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
+      }
       const double volume = mass_[j] / density_[j];
       moment -= volume * r_ij * grad.transpose();
       flux -= volume * u_ij * grad.transpose();
@@ -86,7 +96,7 @@ void WcsphSolver<D>::accelerations() {
     double courant = 0.0;
     for (auto j : search_.neighbors(i)) {
       const bool fluid = is_fluid(type[j]);
-      if (!fluid && !is_repulsive_wall(type[j])) continue;
+      if (!takes_part(type[j])) continue;
       const Vec<D> r_ij = x[i] - x[j];
       const Vec<D> u_ij = u[i] - u[j];
       const Vec<D> grad = kernel_.gradient(r_ij);
@@ -98,10 +108,15 @@ void WcsphSolver<D>::accelerations() {
       } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
                 // viscosity, and Monaghan's repulsion
         if (slipping.empty() || !slipping[j]) {
-          if (explicit_viscosity)
-            a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                      particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
-          a += wall_.acceleration<D>(r_ij);
+          if (config_.sph.extrapolated_walls)
+            a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j],
+                                       eos_[particles_.material[j]].density(p[j]), grad);
+          if (is_repulsive_wall(type[j])) {
+            if (explicit_viscosity)
+              a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                        particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
+            a += wall_.acceleration<D>(r_ij);
+          }
         } else {  // a slipping wall: the part along the wall of its pressure term, its
                   // smooth repulsion below, its traction in advance() (slip_wall.hpp)
           const bool corner = slip_.in_corner()[i];
@@ -139,7 +154,8 @@ double WcsphSolver<D>::adaptive_step() const {
 }
 
 /// Force and torque of the fluid on each moving wall: minus the viscous and repulsive
-/// accelerations that its particles give the fluid, times the fluid particles' mass.
+/// accelerations that its particles give the fluid (and, extrapolated, the pressure), times the
+/// fluid particles' mass.
 template <int D>
 void WcsphSolver<D>::measure_wall_reactions() {
   if (motions_.empty()) return;
@@ -150,12 +166,19 @@ void WcsphSolver<D>::measure_wall_reactions() {
     if (!is_fluid(particles_.type[i])) continue;
     for (auto j : search_.neighbors(i)) {
       const int m = particles_.wall_motion[j];
-      if (!is_repulsive_wall(particles_.type[j]) || m < 0) continue;
+      if (is_fluid(particles_.type[j]) || !takes_part(particles_.type[j]) || m < 0) continue;
       const Vec<D> r_ij = x[i] - x[j];
-      const Vec<D> a = sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                            particles_.viscosity[i], rho0_[j], r_ij, u[i] - u[j],
-                                            kernel_.gradient(r_ij), kernel_.h) +
-                       wall_.acceleration<D>(r_ij);
+      const Vec<D> grad = kernel_.gradient(r_ij);
+      Vec<D> a = Vec<D>::Zero();
+      if (config_.sph.extrapolated_walls)
+        a += sph::pressure_term<D>(
+            mass_[j], particles_.pressure[i], density_[i], particles_.pressure[j],
+            eos_[particles_.material[j]].density(particles_.pressure[j]), grad);
+      if (is_repulsive_wall(particles_.type[j]))
+        a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                  particles_.viscosity[i], rho0_[j], r_ij, u[i] - u[j], grad,
+                                  kernel_.h) +
+             wall_.acceleration<D>(r_ij);
       auto& reaction = reactions_[static_cast<std::size_t>(m)];
       const Vec<D> f = -mass_[i] * a;
       reaction.force += f;

@@ -25,6 +25,8 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
             config_.sph.wall_p2},
       slip_(config_.wall_slip, geometry.wall_area_per_particle),
       search_(geometry.domain, kernel_.support()) {
+  if (config_.sph.lattice_normalised_gradient)
+    kernel_.gradient_scale = 1.0 / lattice_gradient_moment(kernel_, config_.run.spacing);
   particles_.reorder(cell_order(search_, particles_.position));
   for (const auto& m : config_.materials)
     eos_.push_back({m.density, config_.sound_speed, config_.sph.gamma});
@@ -172,14 +174,14 @@ void WcsphSolver<D>::update_wall_pressure() {
   for (std::size_t i = 0; i < n; ++i) {  // serial: a scatter from the fluid's neighbour lists
     if (!is_fluid(particles_.type[i])) continue;
     for (auto j : search_.neighbors(i)) {
-      if (!is_repulsive_wall(particles_.type[j])) continue;
+      if (is_fluid(particles_.type[j]) || !takes_part(particles_.type[j])) continue;
       const double w = kernel_.value((x[i] - x[j]).norm());
       sum[j] += w * (particles_.pressure[i] + density_[i] * gravity_.dot(x[j] - x[i]));
       weight[j] += w;
     }
   }
   for (std::size_t j = 0; j < n; ++j)
-    if (is_repulsive_wall(particles_.type[j]))
+    if (is_wall(particles_.type[j]))
       particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
 }
 
@@ -230,7 +232,8 @@ void WcsphSolver<D>::build_stages() {
   });
   stages_.add("pressure", [this] {
     update_pressure();
-    if (slip_.active()) update_wall_pressure();  // the slipping walls' pressure term reads it
+    // the slipping walls' pressure term reads it, and so do extrapolated walls
+    if (slip_.active() || config_.sph.extrapolated_walls) update_wall_pressure();
   });
   stages_.add("rates", [this] { rates(); });
   stages_.add("slip_walls", [this] {

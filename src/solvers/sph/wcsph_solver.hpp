@@ -38,6 +38,7 @@
 #include "solvers/sph/sph_params.hpp"
 #include "solvers/sph/tait_eos.hpp"
 #include "solvers/sph/time_step.hpp"
+#include "solvers/sph/wcsph_particles.hpp"
 #include "solvers/step_failure.hpp"
 #include "solvers/stepper.hpp"
 #include "solvers/wall_guard.hpp"
@@ -85,6 +86,12 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
 
  private:
   void find_neighbors();
+  /// Whether a particle of this type enters the fluid's sums: fluid, the first wall layer, and
+  /// every wall layer when the walls are extrapolated.
+  bool takes_part(ParticleType t) const {
+    return is_fluid(t) || is_repulsive_wall(t) ||
+           (config_.sph.extrapolated_walls && t == ParticleType::DummyWall);
+  }
   void shepard_filter();         // stage 2
   void update_pressure();        // stage 3 (and after stage 7, for the outputs)
   void update_wall_pressure();   // after stage 7, for the outputs only

@@ -1,7 +1,7 @@
 // The cubic spline kernel (solvers/sph/cubic_spline.hpp, thesis (3.2) with the normalisation
 // corrected): it integrates to 1 over a fine lattice in 2D and 3D, its gradient is the
 // derivative of its value, it is continuous at q = 1 and q = 2, and its gradient sums to zero
-// over a full neighbourhood.
+// over a full neighbourhood; divided by its lattice moment it is exact for a linear field.
 
 #include "solvers/sph/cubic_spline.hpp"
 
@@ -84,6 +84,33 @@ TEST(CubicSpline, GradientSumsToZeroAndItsFirstMomentIsTheIdentity) {
   EXPECT_NEAR(moment(0, 0), 1.0, 0.02);
   EXPECT_NEAR(moment(1, 1), 1.0, 0.02);
   EXPECT_NEAR(moment(0, 1), 0.0, 1e-12);
+}
+
+TEST(CubicSpline, LatticeNormalisedGradientIsExactForALinearField) {
+  // The lattice moment m (an independent sum of -W'(r) r over the offsets: 0.99079 in 2D,
+  // 0.98169 in 3D at h = 1.2 l0), and with grad W / m the SPH gradient
+  // sum_j V (f_j - f_i) grad_i W_ij of f = 3x - 2y (+ 5z) is exact to round-off on the lattice.
+  const double dx = 0.01;
+  CubicSpline<2> w2(1.2 * dx);
+  CubicSpline<3> w3(1.2 * dx);
+  const double m2 = lattice_gradient_moment(w2, dx), m3 = lattice_gradient_moment(w3, dx);
+  EXPECT_NEAR(m2, 0.99079, 1e-5);
+  EXPECT_NEAR(m3, 0.98169, 1e-5);
+  w2.gradient_scale = 1.0 / m2;
+  w3.gradient_scale = 1.0 / m3;
+  Vec<2> g2 = Vec<2>::Zero();
+  Vec<3> g3 = Vec<3>::Zero();
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const Vec<2> x(i * dx, j * dx);  // x_j, with x_i at the origin
+      g2 += dx * dx * (3.0 * x[0] - 2.0 * x[1]) * w2.gradient(-x);
+      for (int k = -3; k <= 3; ++k) {
+        const Vec<3> y(i * dx, j * dx, k * dx);
+        g3 += dx * dx * dx * (3.0 * y[0] - 2.0 * y[1] + 5.0 * y[2]) * w3.gradient(-y);
+      }
+    }
+  EXPECT_NEAR((g2 - Vec<2>(3.0, -2.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((g3 - Vec<3>(3.0, -2.0, 5.0)).norm(), 0.0, 1e-12);
 }
 
 }  // namespace
