@@ -165,7 +165,8 @@ void WcsphSolver<D>::advance(double dt) {
 /// kernel-weighted mean of the fluid neighbours' pressures carried hydrostatically to the wall
 /// particle, p_w = sum_f (p_f + rho_f g.(x_w - x_f)) W_wf / sum_f W_wf (Adami, Hu & Adams 2012,
 /// without the wall's acceleration); 0 for a wall particle with no fluid within 2h. The piston
-/// pressure of the pipe reads it; no-slip walls leave it out of the pressure gradient.
+/// pressure of the pipe reads it; repulsive no-slip walls leave it out of the pressure gradient,
+/// extrapolated walls (`sph.walls`) take it there and give every one of their layers one.
 template <int D>
 void WcsphSolver<D>::update_wall_pressure() {
   const std::size_t n = particles_.size();
