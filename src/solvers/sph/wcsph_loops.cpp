@@ -21,7 +21,7 @@ void WcsphSolver<D>::shepard_filter() {
   const auto& x = particles_.position;
   const auto& type = particles_.type;
   const auto& slipping = slip_.slipping();
-  const bool extrapolated = config_.sph.extrapolated_walls;  // walls with their own density
+  const bool extrapolated = config_.sph.extrapolated_walls;  // walls with their rho(p_w)
   std::vector<double> filtered = density_;
   for_each_index(particles_.size(), [&](std::size_t i) {
     if (!is_fluid(type[i])) return;
@@ -32,10 +32,8 @@ void WcsphSolver<D>::shepard_filter() {
       if (!fluid && !(extrapolated && takes_part(type[j]) && (slipping.empty() || !slipping[j])))
         continue;
       const double w = kernel_.value((x[i] - x[j]).norm());
-      const double rho_j =
-          fluid ? density_[j] : eos_[particles_.material[j]].density(particles_.pressure[j]);
       num += mass_[j] * w;
-      den += mass_[j] / rho_j * w;
+      den += mass_[j] / density_[j] * w;
     }
     filtered[i] = num / den;
   });
@@ -109,8 +107,7 @@ void WcsphSolver<D>::accelerations() {
                 // viscosity, and Monaghan's repulsion
         if (slipping.empty() || !slipping[j]) {
           if (config_.sph.extrapolated_walls)
-            a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j],
-                                       eos_[particles_.material[j]].density(p[j]), grad);
+            a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
           if (is_repulsive_wall(type[j])) {
             if (explicit_viscosity)
               a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
@@ -171,9 +168,8 @@ void WcsphSolver<D>::measure_wall_reactions() {
       const Vec<D> grad = kernel_.gradient(r_ij);
       Vec<D> a = Vec<D>::Zero();
       if (config_.sph.extrapolated_walls)
-        a += sph::pressure_term<D>(
-            mass_[j], particles_.pressure[i], density_[i], particles_.pressure[j],
-            eos_[particles_.material[j]].density(particles_.pressure[j]), grad);
+        a += sph::pressure_term<D>(mass_[j], particles_.pressure[i], density_[i],
+                                   particles_.pressure[j], density_[j], grad);
       if (is_repulsive_wall(particles_.type[j]))
         a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
                                   particles_.viscosity[i], rho0_[j], r_ij, u[i] - u[j], grad,

@@ -182,8 +182,11 @@ void WcsphSolver<D>::update_wall_pressure() {
     }
   }
   for (std::size_t j = 0; j < n; ++j)
-    if (is_wall(particles_.type[j]))
+    if (is_wall(particles_.type[j])) {
       particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
+      if (config_.sph.extrapolated_walls)  // rho_w = rho(p_w), (3.9) inverted
+        density_[j] = eos_[particles_.material[j]].density(particles_.pressure[j]);
+    }
 }
 
 template <int D>
