@@ -6,12 +6,10 @@
 namespace freshflow {
 
 template <int D>
-linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
-                                                   const NeighborSearch<D>& neighbors,
-                                                   const CubicSpline<D>& kernel,
-                                                   const SphViscousInputs& in, double dt,
-                                                   const linalg::SparseSolverParams& params,
-                                                   std::vector<Vec<D>>& velocity) {
+linalg::SolveReport SphImplicitViscosity<D>::solve(
+    const Particles<D>& p, const NeighborSearch<D>& neighbors, const CubicSpline<D>& kernel,
+    const SphViscousInputs& in, double dt, const linalg::SparseSolverParams& params,
+    const std::vector<Vec<D>>& wall_velocity, std::vector<Vec<D>>& velocity) {
   unknowns_.number(p);
   const std::size_t rows = unknowns_.size();
   rhs_.resize(static_cast<Eigen::Index>(rows), D);
@@ -21,7 +19,9 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
     ScalarViscousRow<D> row{block[0], m, m * velocity[i]};
     for (auto j : neighbors.neighbors(i)) {
       const bool fluid = unknowns_.is_unknown(j);
-      const bool wall = is_repulsive_wall(p.type[j]) && (in.slipping.empty() || !in.slipping[j]);
+      const bool wall = (is_repulsive_wall(p.type[j]) ||
+                         (in.every_wall_layer && p.type[j] == ParticleType::DummyWall)) &&
+                        (in.slipping.empty() || !in.slipping[j]);
       if (!fluid && !wall) continue;
       const Vec<D> r = p.position[i] - p.position[j];
       const double mu_j = fluid ? in.viscosity[j] : in.viscosity[i];
@@ -32,7 +32,7 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(const Particles<D>& p,
       if (fluid)
         row.couple_unknown(unknowns_.unknown_of[j], a);
       else
-        row.couple_known(velocity[j], a);
+        row.couple_known(wall_velocity[j], a);
     }
     row.finish(static_cast<int>(k), rhs_);
   };

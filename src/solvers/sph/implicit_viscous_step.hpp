@@ -33,15 +33,18 @@ struct SphViscousInputs {
   const std::vector<double>& density;
   const std::vector<double>& viscosity;
   const std::vector<std::uint8_t>& slipping;  ///< empty: no slipping walls
+  bool every_wall_layer = false;  ///< extrapolated walls: every layer, else the first only
 };
 
 template <int D>
 class SphImplicitViscosity {
  public:
-  /// Replaces the fluid particles' `velocity` (u* on entry) by the solution above.
+  /// Replaces the fluid particles' `velocity` (u* on entry) by the solution above; a wall
+  /// particle's neighbours see its `wall_velocity` (its own, or its no-slip ghost's).
   linalg::SolveReport solve(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
                             const CubicSpline<D>& kernel, const SphViscousInputs& inputs, double dt,
                             const linalg::SparseSolverParams& params,
+                            const std::vector<Vec<D>>& wall_velocity,
                             std::vector<Vec<D>>& velocity);
 
  private:

@@ -62,14 +62,12 @@ void WcsphSolver<D>::rates() {
       const Vec<D> r_ij = x[i] - x[j];
       const Vec<D> grad = kernel_.gradient(r_ij);
       const Vec<D> u_ij = u[i] - u[j];
-      if (!is_fluid(type[j])) {  // extrapolated walls carry mass, moving at their velocity
-        if (config_.sph.extrapolated_walls) drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
-      } else {
+      // extrapolated walls carry mass, moving at their velocity
+      if (is_fluid(type[j]) || config_.sph.extrapolated_walls)
         drho += sph::continuity_term<D>(mass_[j], u_ij, grad);
-      }
       const double volume = mass_[j] / density_[j];
       moment -= volume * r_ij * grad.transpose();
-      flux -= volume * u_ij * grad.transpose();
+      flux -= volume * (u[i] - seen_velocity(j)) * grad.transpose();
     }
     density_rate_[i] = drho;
     velocity_gradient_[i] = flux * resolved_inverse<D>(moment, 1e-2);
@@ -108,12 +106,11 @@ void WcsphSolver<D>::accelerations() {
         if (slipping.empty() || !slipping[j]) {
           if (config_.sph.extrapolated_walls)
             a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);
-          if (is_repulsive_wall(type[j])) {
-            if (explicit_viscosity)
-              a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                        particles_.viscosity[i], rho0_[j], r_ij, u_ij, grad, h);
-            a += wall_.acceleration<D>(r_ij);
-          }
+          if (explicit_viscosity && (config_.sph.extrapolated_walls || is_repulsive_wall(type[j])))
+            a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
+                                      particles_.viscosity[i], rho0_[j], r_ij,
+                                      u[i] - seen_velocity(j), grad, h);
+          if (is_repulsive_wall(type[j])) a += wall_.acceleration<D>(r_ij);
         } else {  // a slipping wall: the part along the wall of its pressure term, its
                   // smooth repulsion below, its traction in advance() (slip_wall.hpp)
           const bool corner = slip_.in_corner()[i];
@@ -170,11 +167,11 @@ void WcsphSolver<D>::measure_wall_reactions() {
       if (config_.sph.extrapolated_walls)
         a += sph::pressure_term<D>(mass_[j], particles_.pressure[i], density_[i],
                                    particles_.pressure[j], density_[j], grad);
-      if (is_repulsive_wall(particles_.type[j]))
+      if (config_.sph.extrapolated_walls || is_repulsive_wall(particles_.type[j]))
         a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
-                                  particles_.viscosity[i], rho0_[j], r_ij, u[i] - u[j], grad,
-                                  kernel_.h) +
-             wall_.acceleration<D>(r_ij);
+                                  particles_.viscosity[i], rho0_[j], r_ij, u[i] - seen_velocity(j),
+                                  grad, kernel_.h);
+      if (is_repulsive_wall(particles_.type[j])) a += wall_.acceleration<D>(r_ij);
       auto& reaction = reactions_[static_cast<std::size_t>(m)];
       const Vec<D> f = -mass_[i] * a;
       reaction.force += f;

@@ -44,6 +44,7 @@ WcsphSolver<D>::WcsphSolver(WcsphConfig config, CaseParticles<D> geometry)
       density_[i] = eos_[particles_.material[i]].density(p);
     }
   update_pressure();
+  wall_ghost_velocity_ = particles_.velocity;  // extrapolated walls: set each step (stage 3)
   slip_.set_wall_normals(particles_, geometry.domain, kernel_);
   density_rate_.assign(n, 0.0);
   velocity_gradient_.assign(n, Eigen::Matrix<double, D, D>::Zero());
@@ -134,8 +135,11 @@ void WcsphSolver<D>::solve_viscosity(double dt) {
   for (std::size_t j = 0; j < density.size(); ++j)
     if (!is_fluid(particles_.type[j])) density[j] = rho0_[j];
   const auto report = implicit_viscosity_.solve(
-      particles_, search_, kernel_, {mass_, density, particles_.viscosity, slip_.slipping()}, dt,
-      config_.viscosity_solver, particles_.velocity);
+      particles_, search_, kernel_,
+      {mass_, density, particles_.viscosity, slip_.slipping(), config_.sph.extrapolated_walls}, dt,
+      config_.viscosity_solver,
+      config_.sph.extrapolated_walls ? wall_ghost_velocity_ : particles_.velocity,
+      particles_.velocity);
   stats_.viscosity_iterations = report.iterations;
   if (!report.converged)
     fail_unconverged("viscosity", report, config_.viscosity_solver, window(), particles_);
@@ -164,7 +168,9 @@ void WcsphSolver<D>::advance(double dt) {
 /// The pressure of the wall particles, for the outputs and the slipping walls' pressure term: the
 /// kernel-weighted mean of the fluid neighbours' pressures carried hydrostatically to the wall
 /// particle, p_w = sum_f (p_f + rho_f g.(x_w - x_f)) W_wf / sum_f W_wf (Adami, Hu & Adams 2012,
-/// without the wall's acceleration); 0 for a wall particle with no fluid within 2h. The piston
+/// without the wall's acceleration); 0 for a wall particle with no fluid within 2h. Extrapolated
+/// walls also get rho_w = rho(p_w) and the no-slip ghost velocity 2 v_w - sum_f u_f W_wf /
+/// sum_f W_wf (Adami et al. 2012), which their viscous term reads. The piston
 /// pressure of the pipe reads it; repulsive no-slip walls leave it out of the pressure gradient,
 /// extrapolated walls (`sph.walls`) take it there and give every one of their layers one.
 template <int D>
@@ -172,20 +178,25 @@ void WcsphSolver<D>::update_wall_pressure() {
   const std::size_t n = particles_.size();
   const auto& x = particles_.position;
   std::vector<double> sum(n, 0.0), weight(n, 0.0);
+  std::vector<Vec<D>> velocity_sum(n, Vec<D>::Zero());
   for (std::size_t i = 0; i < n; ++i) {  // serial: a scatter from the fluid's neighbour lists
     if (!is_fluid(particles_.type[i])) continue;
     for (auto j : search_.neighbors(i)) {
       if (is_fluid(particles_.type[j]) || !takes_part(particles_.type[j])) continue;
       const double w = kernel_.value((x[i] - x[j]).norm());
       sum[j] += w * (particles_.pressure[i] + density_[i] * gravity_.dot(x[j] - x[i]));
+      velocity_sum[j] += w * particles_.velocity[i];
       weight[j] += w;
     }
   }
+  if (config_.sph.extrapolated_walls) wall_ghost_velocity_ = particles_.velocity;
   for (std::size_t j = 0; j < n; ++j)
     if (is_wall(particles_.type[j])) {
       particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
-      if (config_.sph.extrapolated_walls)  // rho_w = rho(p_w), (3.9) inverted
-        density_[j] = eos_[particles_.material[j]].density(particles_.pressure[j]);
+      if (!config_.sph.extrapolated_walls) continue;
+      density_[j] = eos_[particles_.material[j]].density(particles_.pressure[j]);  // (3.9)^-1
+      if (weight[j] > 0.0)  // no slip at the wall's surface: the fluid's velocity mirrored
+        wall_ghost_velocity_[j] = 2.0 * particles_.velocity[j] - velocity_sum[j] / weight[j];
     }
 }
 

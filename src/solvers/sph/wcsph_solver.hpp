@@ -94,7 +94,7 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
   }
   void shepard_filter();         // stage 2
   void update_pressure();        // stage 3 (and after stage 7, for the outputs)
-  void update_wall_pressure();   // after stage 7, for the outputs only
+  void update_wall_pressure();   // stage 3 with slipping or extrapolated walls, and after 7
   void rates();                  // stage 4
   void accelerations();          // stage 5
   double adaptive_step() const;  // stage 6, before clipping
@@ -130,6 +130,13 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
   std::vector<Eigen::Matrix<double, D, D>> velocity_gradient_;
   std::vector<Vec<D>> acceleration_;
   std::vector<double> courant_term_;  // max_j |h u_ij.r_ij / r_ij^2| of (3.28)
+  /// What a fluid particle's viscous term and velocity gradient see of each wall particle: its
+  /// own velocity, or, extrapolated, the no-slip ghost 2 v_w - (the fluid's velocity there).
+  std::vector<Vec<D>> wall_ghost_velocity_;
+  const Vec<D>& seen_velocity(std::size_t j) const {
+    return config_.sph.extrapolated_walls && is_wall(particles_.type[j]) ? wall_ghost_velocity_[j]
+                                                                         : particles_.velocity[j];
+  }
   std::vector<std::uint8_t> needs_neighbors_;
   double dt_ = 0.0;
   StageList<D> stages_;

@@ -59,7 +59,7 @@ TEST(SphImplicitViscosity, SolvesItsEquationWithTheExplicitTermsCoefficients) {
   params.tolerance = 1e-12;
   SphImplicitViscosity<2> step;
   auto u = start;
-  ASSERT_TRUE(step.solve(b.particles, b.search, b.kernel, b.inputs(), dt, params, u).converged);
+  ASSERT_TRUE(step.solve(b.particles, b.search, b.kernel, b.inputs(), dt, params, u, u).converged);
   double worst = 0.0;
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (b.particles.type[i] != ParticleType::Fluid) {
@@ -86,7 +86,7 @@ TEST(SphImplicitViscosity, UniformFlowStaysAndAHugeStepKeepsTheMaximumPrinciple)
   SphImplicitViscosity<2> step;
   linalg::SparseSolverParams params;
   params.tolerance = 1e-12;
-  step.solve(free.particles, free.search, free.kernel, free.inputs(), 1e-3, params, u);
+  step.solve(free.particles, free.search, free.kernel, free.inputs(), 1e-3, params, u, u);
   for (const auto& v : u) EXPECT_NEAR((v - Vec<2>(0.3, -0.2)).norm(), 0.0, 1e-9);
 
   // A random field over a wall at rest, dt = 1 s (the explicit limit is below 1e-5 s): a
@@ -103,7 +103,7 @@ TEST(SphImplicitViscosity, UniformFlowStaysAndAHugeStepKeepsTheMaximumPrinciple)
       before += b.particles.velocity[i][0];
     }
   u = b.particles.velocity;
-  ASSERT_TRUE(step.solve(b.particles, b.search, b.kernel, b.inputs(), 1.0, params, u).converged);
+  ASSERT_TRUE(step.solve(b.particles, b.search, b.kernel, b.inputs(), 1.0, params, u, u).converged);
   double after = 0.0;
   for (std::size_t i = 0; i < u.size(); ++i) {
     EXPECT_LE(u[i].cwiseAbs().maxCoeff(), largest + 1e-12);
