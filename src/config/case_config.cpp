@@ -68,10 +68,6 @@ SphParams read_sph(CaseReader& r) {
       r.real("sph.viscous_number", p.viscous_number, Limits::above_up_to(0.0, 1.0), "");
   p.shepard_interval =
       static_cast<int>(r.integer("sph.shepard_interval", p.shepard_interval, 0, 1000000));
-  p.extrapolated_walls =
-      r.choice("sph.walls", "repulsive", {"repulsive", "extrapolated"}) == "extrapolated";
-  p.lattice_normalised_gradient =
-      r.choice("sph.gradient_normalisation", "none", {"none", "lattice"}) == "lattice";
   p.wall_strength = r.real("sph.wall_strength", p.wall_strength, Limits::non_negative(), "m2/s2");
   p.wall_cutoff =
       r.real("sph.wall_cutoff", p.wall_cutoff, Limits::above_up_to(0.0, 2.0), "spacings");
@@ -186,6 +182,35 @@ ImpsParams::NoSlipGhosts choose_no_slip_ghosts(const std::string& choice, CaseCo
   return above ? ImpsParams::NoSlipGhosts::Implicit : ImpsParams::NoSlipGhosts::Lagged;
 }
 
+/// `sph.walls` and `sph.gradient_normalisation`: "auto" takes the extrapolated walls with the
+/// lattice-normalised gradient where no fixed wall slips, and the thesis's repulsive layer with
+/// the plain gradient where one does (slipping walls keep their own treatment), and says so in
+/// the log. Measured (docs/wcsph.md, "Extrapolated walls"): a column at rest within 1.2 % where
+/// the repulsive layer swings by -6 .. +19 %, the Taylor-Couette profile's error halved, the dam
+/// breaks' fronts as before or nearer I-MPS's, with less tension in the water's splash.
+void choose_sph_walls(const std::string& walls, const std::string& gradient, CaseConfig& c) {
+  if (walls == "extrapolated" && c.wall.active())
+    throw InputError("sph.walls",
+                     "\"extrapolated\" is for no-slip walls; with wall.slip the slipping walls "
+                     "keep their own treatment (docs/wcsph.md): use sph.walls = \"repulsive\" or "
+                     "wall.slip = \"none\"");
+  c.sph.extrapolated_walls = walls == "auto" ? !c.wall.active() : walls == "extrapolated";
+  c.sph.lattice_normalised_gradient =
+      gradient == "auto" ? c.sph.extrapolated_walls : gradient == "lattice";
+  if (c.run.method != "wcsph") return;
+  if (walls == "auto")
+    c.notes.push_back(c.sph.extrapolated_walls
+                          ? "walls: extrapolated (sph.walls = \"auto\": no wall slips; dummy "
+                            "layers carry the fluid's pressure and velocity, Adami et al. 2012)"
+                          : "walls: repulsive (sph.walls = \"auto\": the walls slip by "
+                            "wall.slip, and slipping walls keep the thesis's repulsive layer)");
+  if (gradient == "auto")
+    c.notes.push_back(
+        fmt::format("kernel gradient: {} (sph.gradient_normalisation = \"auto\": {} walls)",
+                    c.sph.lattice_normalised_gradient ? "lattice-normalised" : "plain",
+                    c.sph.extrapolated_walls ? "extrapolated" : "repulsive"));
+}
+
 }  // namespace
 
 CaseContext context(const CaseConfig& c) {
@@ -231,11 +256,9 @@ CaseConfig read_case(CaseReader& reader) {
   c.mps.no_slip_ghosts = choose_no_slip_ghosts(
       reader.choice("mps.no_slip_ghosts", "auto", {"auto", "lagged", "implicit"}), c);
   c.sph = read_sph(reader);
-  if (c.sph.extrapolated_walls && c.wall.active())
-    throw InputError("sph.walls",
-                     "\"extrapolated\" is for no-slip walls; with wall.slip the slipping walls "
-                     "keep their own treatment (docs/wcsph.md): use sph.walls = \"repulsive\" or "
-                     "wall.slip = \"none\"");
+  choose_sph_walls(reader.choice("sph.walls", "auto", {"auto", "repulsive", "extrapolated"}),
+                   reader.choice("sph.gradient_normalisation", "auto", {"auto", "none", "lattice"}),
+                   c);
   // Implicit ghosts make the I-MPS viscosity matrix nonsymmetric: BiCGSTAB, and CG refused.
   // WCSPH's implicit viscosity is symmetric (implicit_viscous_step.hpp).
   const bool symmetric_viscosity =

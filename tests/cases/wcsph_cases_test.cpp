@@ -22,7 +22,7 @@ nlohmann::json run_wcsph(const std::string& file, const std::string& extra,
 }
 
 TEST(WcsphColumn, BottomPressureWithinTwoPercentAndStepsLandOnOutputs) {
-  // 2D, l0 = 10 mm, 1 s, the case's extrapolated walls (docs/wcsph.md: +0.9 % from 0.1 s on).
+  // 2D, l0 = 10 mm, 1 s, the extrapolated walls that "auto" takes (docs/wcsph.md: +0.97 %).
   ScratchDir scratch("wcsph_column");
   const auto s =
       run_wcsph("cases/verification/hydrostatic_column.toml", "--set run.end_time=1.0", scratch);
@@ -47,9 +47,9 @@ TEST(WcsphColumn, BottomPressureWithinTwoPercentAndStepsLandOnOutputs) {
 
 TEST(WcsphColumn, AnotherSizeHoldsItsBottomPressureFromHalfASecondOn) {
   // A column of 0.1 x 0.2 m (the case's is 0.06 x 0.3 m), 2 s: every step from 0.5 s on within
-  // 2 % of rho g (H - l0/2) (measured +0.92 % over 5 s, steady; with the thesis's repulsive wall
-  // the same column swings from -6 % to +19 %, docs/wcsph.md). The drift stays under half a
-  // spacing (0.33 spacings after 5 s).
+  // 2 % of rho g (H - l0/2) (measured +0.91 .. +0.96 % over 5 s; with the thesis's repulsive
+  // wall the same column swings from -6 % to +19 %, docs/wcsph.md). The drift stays under half a
+  // spacing (0.34 spacings after 5 s).
   ScratchDir scratch("wcsph_column_other");
   const auto s =
       run_wcsph("cases/verification/hydrostatic_column.toml",
@@ -69,10 +69,11 @@ TEST(WcsphColumn, AnotherSizeHoldsItsBottomPressureFromHalfASecondOn) {
 }
 
 TEST(WcsphDamBreak, WaterFrontFollowsMartinAndMoyceAndWarns) {
-  // 2D, l0 = 10 mm (a/10). Measured (docs/wcsph.md): Z_sim - Z within -0.19 .. +0.13 for
-  // T <= 3.0 (at 5 mm: -0.10 .. +0.18 up to T = 3.35). Tolerance 0.3 a: the experiment's
-  // release lag (+0.1 to +0.3 a, docs/dam_break.md) and one spacing (0.1 a) of front resolution.
-  // After T = 3 the 10 mm tongue is one particle thick and breaks up, so it is not compared.
+  // 2D, l0 = 10 mm (a/10), the extrapolated walls that "auto" takes. Measured (docs/wcsph.md):
+  // Z_sim - Z within +0.04 .. +0.25 for T <= 3.0 (at 5 mm: +0.03 .. +0.35 up to T = 3.35, as
+  // I-MPS's +0.16 .. +0.32). Tolerance 0.3 a: the experiment's release lag (+0.1 to +0.3 a,
+  // docs/dam_break.md) and one spacing (0.1 a) of front resolution. After T = 3 the 10 mm
+  // tongue is one particle thick and may break up, so it is not compared.
   ScratchDir scratch("wcsph_dam_break");
   const auto s =
       run_wcsph("cases/verification/dam_break_water.toml", "--set run.spacing=0.01", scratch);
@@ -122,7 +123,7 @@ TEST(WcsphApplicability, NoWarningForTheViscousDamBreak) {
 
 TEST(WcsphTaylorCouette, TheInnerCylinderDragsTheFluid) {
   // The thesis's cell at 10 mm for 0.1 s under WCSPH: a smoke test of a closed domain with
-  // moving repulsive walls (c0 = 10 x the inner wall's 0.05 m/s). docs/wcsph.md has the 5 mm
+  // moving extrapolated walls (c0 = 10 x the inner wall's 0.05 m/s). docs/wcsph.md has the 5 mm
   // numbers and why one wall layer transmits too little shear.
   ScratchDir scratch("wcsph_couette");
   const auto s = run_wcsph("cases/thesis/taylor_couette.toml",

@@ -1,5 +1,5 @@
 // The WCSPH column at rest in 3D (slow label: 5584 particles, about 84 000 steps, 10 minutes on
-// two threads), with the case file's extrapolated walls and lattice-normalised gradient: every
+// two threads), with the extrapolated walls and lattice-normalised gradient "auto" takes: every
 // step from 0.5 s to 5 s within 2 % of rho g (H - l0/2) (measured +0.98 .. +1.18 %, rising about
 // 0.045 % a second; docs/wcsph.md, "Extrapolated walls").
 

@@ -18,16 +18,14 @@ struct SphParams {
   double viscous_number = 0.125;
   /// Steps between Shepard density filters (`sph.shepard_interval`; 0: never).
   int shepard_interval = 30;
-  /// How no-slip walls act (`sph.walls`): "repulsive", one layer of Monaghan's particles (the
-  /// thesis's, the default), or "extrapolated", wall layers through
-  /// the kernel's reach whose pressure and velocity are the fluid's carried to them (Adami, Hu &
-  /// Adams 2012), in the continuity equation, the pressure gradient and the viscous term, with
-  /// the repulsion kept on the first layer. Not the default: in the water dam break its floor
-  /// holds the splash's tension (rho/rho0 down to 0.40 at 5 mm; docs/wcsph.md).
+  /// How no-slip walls act (`sph.walls`; "auto", the default, is chosen in case_config.cpp):
+  /// "repulsive", one layer of Monaghan's particles (the thesis's), or "extrapolated", wall
+  /// layers through the kernel's reach whose pressure (never below 0) and velocity are the
+  /// fluid's carried to them (Adami, Hu & Adams 2012), in the continuity equation, the pressure
+  /// gradient and the viscous term, with the repulsion kept on the first layer.
   bool extrapolated_walls = false;
-  /// grad W divided by its lattice moment (`sph.gradient_normalisation = "lattice"`; default
-  /// "none", the thesis's kernel): cubic_spline.hpp, lattice_gradient_moment. Not the default:
-  /// it tipped the 5 mm water dam break's splash into the tensile instability (docs/wcsph.md).
+  /// grad W divided by its lattice moment (`sph.gradient_normalisation`: "lattice", or "none",
+  /// the thesis's kernel; "auto" takes it with extrapolated walls): cubic_spline.hpp.
   bool lattice_normalised_gradient = false;
   /// Monaghan's repulsive wall: D (m2/s2, `sph.wall_strength`; 0: c0^2 / 40, i.e. 5 g L with
   /// (3.31)'s c0), r0 in spacings (`sph.wall_cutoff`), exponents p1, p2

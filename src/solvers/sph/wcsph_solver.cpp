@@ -169,8 +169,8 @@ void WcsphSolver<D>::advance(double dt) {
 /// kernel-weighted mean of the fluid neighbours' pressures carried hydrostatically to the wall
 /// particle, p_w = sum_f (p_f + rho_f g.(x_w - x_f)) W_wf / sum_f W_wf (Adami, Hu & Adams 2012,
 /// without the wall's acceleration); 0 for a wall particle with no fluid within 2h. Extrapolated
-/// walls also get rho_w = rho(p_w) and the no-slip ghost velocity 2 v_w - sum_f u_f W_wf /
-/// sum_f W_wf (Adami et al. 2012), which their viscous term reads. The piston
+/// walls take max(p_w, 0), rho_w = rho(p_w) and the no-slip ghost velocity 2 v_w - sum_f u_f
+/// W_wf / sum_f W_wf (Adami et al. 2012), which their viscous term reads. The piston
 /// pressure of the pipe reads it; repulsive no-slip walls leave it out of the pressure gradient,
 /// extrapolated walls (`sph.walls`) take it there and give every one of their layers one.
 template <int D>
@@ -194,6 +194,8 @@ void WcsphSolver<D>::update_wall_pressure() {
     if (is_wall(particles_.type[j])) {
       particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
       if (!config_.sph.extrapolated_walls) continue;
+      // A wall pushes and never pulls: no tension across it (a splash's would hold the fluid)
+      particles_.pressure[j] = std::max(0.0, particles_.pressure[j]);
       density_[j] = eos_[particles_.material[j]].density(particles_.pressure[j]);  // (3.9)^-1
       if (weight[j] > 0.0)  // no slip at the wall's surface: the fluid's velocity mirrored
         wall_ghost_velocity_[j] = 2.0 * particles_.velocity[j] - velocity_sum[j] / weight[j];
