@@ -15,12 +15,12 @@
 namespace freshflow {
 
 /// Shepard filter (thesis 3.3): rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij over the fluid
-/// particles around i and i itself, a zeroth-order kernel correction of the density field.
+/// particles around i and i itself (and extrapolated walls, with their rho(p_w)), a zeroth-order
+/// kernel correction of the density field.
 template <int D>
 void WcsphSolver<D>::shepard_filter() {
   const auto& x = particles_.position;
   const auto& type = particles_.type;
-  const auto& slipping = slip_.slipping();
   const bool extrapolated = config_.sph.extrapolated_walls;  // walls with their rho(p_w)
   std::vector<double> filtered = density_;
   for_each_index(particles_.size(), [&](std::size_t i) {
@@ -29,8 +29,7 @@ void WcsphSolver<D>::shepard_filter() {
     double num = mass_[i] * w0, den = mass_[i] / density_[i] * w0;
     for (auto j : search_.neighbors(i)) {
       const bool fluid = is_fluid(type[j]);
-      if (!fluid && !(extrapolated && takes_part(type[j]) && (slipping.empty() || !slipping[j])))
-        continue;
+      if (!fluid && !(extrapolated && takes_part(type[j]))) continue;  // (no slip with them)
       const double w = kernel_.value((x[i] - x[j]).norm());
       num += mass_[j] * w;
       den += mass_[j] / density_[j] * w;
@@ -101,8 +100,9 @@ void WcsphSolver<D>::accelerations() {
         if (explicit_viscosity)
           a += sph::viscous_term<D>(mass_[j], particles_.viscosity[i], density_[i],
                                     particles_.viscosity[j], density_[j], r_ij, u_ij, grad, h);
-      } else {  // a no-slip wall particle: viscous with its own velocity and the fluid's
-                // viscosity, and Monaghan's repulsion
+      } else {  // a no-slip wall particle: viscous with the velocity it shows the fluid and
+                // the fluid's viscosity, its pressure if extrapolated, the first layer's
+                // repulsion
         if (slipping.empty() || !slipping[j]) {
           if (config_.sph.extrapolated_walls)
             a += sph::pressure_term<D>(mass_[j], p[i], density_[i], p[j], density_[j], grad);

@@ -177,23 +177,24 @@ template <int D>
 void WcsphSolver<D>::update_wall_pressure() {
   const std::size_t n = particles_.size();
   const auto& x = particles_.position;
+  const bool extrapolated = config_.sph.extrapolated_walls;
   std::vector<double> sum(n, 0.0), weight(n, 0.0);
-  std::vector<Vec<D>> velocity_sum(n, Vec<D>::Zero());
+  std::vector<Vec<D>> velocity_sum(extrapolated ? n : 0, Vec<D>::Zero());
   for (std::size_t i = 0; i < n; ++i) {  // serial: a scatter from the fluid's neighbour lists
     if (!is_fluid(particles_.type[i])) continue;
     for (auto j : search_.neighbors(i)) {
       if (is_fluid(particles_.type[j]) || !takes_part(particles_.type[j])) continue;
       const double w = kernel_.value((x[i] - x[j]).norm());
       sum[j] += w * (particles_.pressure[i] + density_[i] * gravity_.dot(x[j] - x[i]));
-      velocity_sum[j] += w * particles_.velocity[i];
+      if (extrapolated) velocity_sum[j] += w * particles_.velocity[i];
       weight[j] += w;
     }
   }
-  if (config_.sph.extrapolated_walls) wall_ghost_velocity_ = particles_.velocity;
+  if (extrapolated) wall_ghost_velocity_ = particles_.velocity;
   for (std::size_t j = 0; j < n; ++j)
     if (is_wall(particles_.type[j])) {
       particles_.pressure[j] = weight[j] > 0.0 ? sum[j] / weight[j] : 0.0;
-      if (!config_.sph.extrapolated_walls) continue;
+      if (!extrapolated) continue;
       // A wall pushes and never pulls: no tension across it (a splash's would hold the fluid)
       particles_.pressure[j] = std::max(0.0, particles_.pressure[j]);
       density_[j] = eos_[particles_.material[j]].density(particles_.pressure[j]);  // (3.9)^-1
