@@ -1,7 +1,7 @@
-// The WCSPH column at rest in 3D (slow label: 5584 particles, about 84 000 steps, 10 minutes on
+// The WCSPH column at rest in 3D (slow label: 5584 particles, about 84 000 steps, 5 minutes on
 // two threads), with the extrapolated walls and lattice-normalised gradient "auto" takes: every
-// step from 0.5 s to 5 s within 2 % of rho g (H - l0/2) (measured +0.98 .. +1.18 %, rising about
-// 0.045 % a second; docs/wcsph.md, "Extrapolated walls").
+// step from 0.5 s to 5 s within 2 % of rho g (H - l0/2) (measured +1.04 .. +1.19 %, rising about
+// 0.034 % a second; docs/wcsph.md, "Extrapolated walls").
 
 #include <gtest/gtest.h>
 
