@@ -57,14 +57,11 @@ TEST(WcsphColumn, AnotherSizeHoldsItsBottomPressureFromHalfASecondOn) {
   ASSERT_EQ(s["status"], "finished");
   const double theory = s["theory"]["bottom_pressure_pa"];
   EXPECT_NEAR(theory, 2065.0 * 9.81 * 0.195, 1e-6 * theory);
-  int checked = 0;
-  for (const auto& [t, p] :
-       testing::read_series(scratch / "run" / "timeseries.csv", "bottom_pressure_pa")) {
-    if (t < 0.5) continue;
-    EXPECT_NEAR(p, theory, 0.02 * theory) << "t = " << t;
-    ++checked;
-  }
-  EXPECT_GT(checked, 1000);
+  const auto range = testing::range_from(
+      testing::read_series(scratch / "run" / "timeseries.csv", "bottom_pressure_pa"), 0.5);
+  EXPECT_NEAR(range.min, theory, 0.02 * theory);
+  EXPECT_NEAR(range.max, theory, 0.02 * theory);
+  EXPECT_GT(range.rows, 1000);
   EXPECT_LT(s["max_drift_spacings"].get<double>(), 0.5);
 }
 

@@ -20,14 +20,11 @@ TEST(WcsphColumnSlow, ThreeDimensionalColumnHoldsItsBottomPressureToFiveSeconds)
       scratch);
   ASSERT_EQ(s["status"], "finished");
   const double theory = s["theory"]["bottom_pressure_pa"];
-  int checked = 0;
-  for (const auto& [t, p] :
-       testing::read_series(scratch / "run" / "timeseries.csv", "bottom_pressure_pa")) {
-    if (t < 0.5) continue;
-    EXPECT_NEAR(p, theory, 0.02 * theory) << "t = " << t;
-    ++checked;
-  }
-  EXPECT_GT(checked, 50000);
+  const auto range = testing::range_from(
+      testing::read_series(scratch / "run" / "timeseries.csv", "bottom_pressure_pa"), 0.5);
+  EXPECT_NEAR(range.min, theory, 0.02 * theory);
+  EXPECT_NEAR(range.max, theory, 0.02 * theory);
+  EXPECT_GT(range.rows, 50000);
   EXPECT_LT(s["max_drift_spacings"].get<double>(), 1.0);
 }
 

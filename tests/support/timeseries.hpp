@@ -41,4 +41,19 @@ inline double at_time(const std::vector<std::pair<double, double>>& series, doub
   return std::nan("");
 }
 
+/// The smallest and largest value of a column over the rows at time_s >= from, and how many.
+struct SeriesRange {
+  double min = INFINITY;
+  double max = -INFINITY;
+  int rows = 0;
+};
+inline SeriesRange range_from(const std::vector<std::pair<double, double>>& series, double from) {
+  SeriesRange r;
+  for (const auto& [t, v] : series) {
+    if (t < from) continue;
+    r.min = std::min(r.min, v), r.max = std::max(r.max, v), ++r.rows;
+  }
+  return r;
+}
+
 }  // namespace freshflow::testing
