@@ -18,9 +18,24 @@
 namespace freshflow::linalg {
 
 /// Sorts the `count` entries at `first` by column and adds up repeated columns in place;
-/// returns how many entries remain.
+/// returns how many entries remain. A row comes nearly sorted (the neighbour lists follow the
+/// cells, and the particles start in cell order), so an insertion sort does it in about one
+/// pass; once it has shifted entries 8 times the row's length, std::sort takes the rest.
 inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t count) {
-  std::sort(first, first + count, [](const auto& l, const auto& r) { return l.first < r.first; });
+  const auto by_column = [](const auto& l, const auto& r) { return l.first < r.first; };
+  std::size_t shifts = 0;
+  const std::size_t budget = 8 * count;
+  for (std::size_t e = 1; e < count; ++e) {
+    if (shifts > budget) {
+      std::sort(first, first + count, by_column);
+      break;
+    }
+    const auto entry = first[e];
+    std::size_t k = e;
+    for (; k > 0 && first[k - 1].first > entry.first; --k) first[k] = first[k - 1];
+    first[k] = entry;
+    shifts += e - k;
+  }
   std::size_t merged = 0;
   for (std::size_t e = 0; e < count; ++e) {
     if (merged > 0 && first[merged - 1].first == first[e].first)

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include "core/parallel.hpp"
 
@@ -50,6 +52,24 @@ TEST(AssembleRows, MergesRepeatsSortsColumnsAndPlacesEachItemsRows) {
     }
   }
   set_thread_count(1);
+}
+
+/// The merge sorts by insertion and hands a row that needs many shifts to std::sort: a row in
+/// reverse order (the fallback) and a shuffled one with repeats both come out sorted and summed.
+TEST(MergeRowEntries, SortsAndSumsNearlySortedReversedAndShuffledRows) {
+  for (const int kind : {0, 1, 2}) {
+    std::vector<std::pair<int, double>> row;
+    for (int c = 0; c < 300; ++c) row.emplace_back(c % 100, 1.0 + c);  // each column 3 times
+    if (kind == 1) std::reverse(row.begin(), row.end());
+    if (kind == 2)
+      for (std::size_t e = 0; e < row.size(); ++e) std::swap(row[e], row[(e * 7919) % row.size()]);
+    const std::size_t merged = merge_row_entries(row.data(), row.size());
+    ASSERT_EQ(merged, 100u) << kind;
+    for (int c = 0; c < 100; ++c) {
+      EXPECT_EQ(row[static_cast<std::size_t>(c)].first, c) << kind;
+      EXPECT_DOUBLE_EQ(row[static_cast<std::size_t>(c)].second, 3.0 + 3 * c + 300.0) << kind;
+    }
+  }
 }
 
 TEST(AssembleRows, ARowLongerThanItsBoundIsRefused) {
