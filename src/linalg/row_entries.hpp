@@ -19,22 +19,29 @@ namespace freshflow::linalg {
 
 /// Sorts the `count` entries at `first` by column and adds up repeated columns in place;
 /// returns how many entries remain. A row comes nearly sorted (the neighbour lists follow the
-/// cells, and the particles start in cell order), so an insertion sort does it in about one
-/// pass; once it has shifted entries 8 times the row's length, std::sort takes the rest.
+/// cells, and the particles start in cell order), but for a few entries (a dummy wall's pressure
+/// source, a ghost's stencil): one pass keeps the entries that continue the sorted run, the
+/// others alone are sorted and merged back, n + k log k for k such entries.
 inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t count) {
   const auto by_column = [](const auto& l, const auto& r) { return l.first < r.first; };
-  std::size_t shifts = 0;
-  const std::size_t budget = 8 * count;
-  for (std::size_t e = 1; e < count; ++e) {
-    if (shifts > budget) {
-      std::sort(first, first + count, by_column);
-      break;
+  thread_local std::vector<std::pair<int, double>> outliers;
+  outliers.clear();
+  std::size_t kept = 0;
+  for (std::size_t e = 0; e < count; ++e) {
+    if (kept == 0 || first[e].first >= first[kept - 1].first)
+      first[kept++] = first[e];
+    else
+      outliers.push_back(first[e]);
+  }
+  if (!outliers.empty()) {  // merged from the back: the write never overtakes the kept run
+    std::sort(outliers.begin(), outliers.end(), by_column);
+    std::size_t a = kept, b = outliers.size(), out = count;
+    while (b > 0) {
+      if (a > 0 && first[a - 1].first > outliers[b - 1].first)
+        first[--out] = first[--a];
+      else
+        first[--out] = outliers[--b];
     }
-    const auto entry = first[e];
-    std::size_t k = e;
-    for (; k > 0 && first[k - 1].first > entry.first; --k) first[k] = first[k - 1];
-    first[k] = entry;
-    shifts += e - k;
   }
   std::size_t merged = 0;
   for (std::size_t e = 0; e < count; ++e) {

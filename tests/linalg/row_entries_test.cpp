@@ -54,8 +54,9 @@ TEST(AssembleRows, MergesRepeatsSortsColumnsAndPlacesEachItemsRows) {
   set_thread_count(1);
 }
 
-/// The merge sorts by insertion and hands a row that needs many shifts to std::sort: a row in
-/// reverse order (the fallback) and a shuffled one with repeats both come out sorted and summed.
+/// The merge keeps the sorted run and sorts only the entries that break it: a sorted row, a row
+/// in reverse order (all but one break it) and a shuffled one, each column three times, all come
+/// out sorted and summed.
 TEST(MergeRowEntries, SortsAndSumsNearlySortedReversedAndShuffledRows) {
   for (const int kind : {0, 1, 2}) {
     std::vector<std::pair<int, double>> row;
