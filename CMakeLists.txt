@@ -36,6 +36,14 @@ target_link_libraries(hypre::hypre INTERFACE ${HYPRE_LIBRARY} PkgConfig::MPI)
 # Only MPI's C interface is used; its deprecated C++ bindings would need libmpi_cxx.
 target_compile_definitions(hypre::hypre INTERFACE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
+# CHOLMOD (SuiteSparse): the supernodal Cholesky of a large two-level coarse matrix
+# (linalg/two_level.cpp), through Eigen's CholmodSupport.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(suitesparse::cholmod INTERFACE IMPORTED)
+target_include_directories(suitesparse::cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(suitesparse::cholmod INTERFACE ${CHOLMOD_LIBRARY})
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # The library: every source under src/, one folder per architectural layer
@@ -44,7 +52,8 @@ file(GLOB_RECURSE FRESHFLOW_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/
 add_library(freshflow_lib STATIC ${FRESHFLOW_SOURCES})
 target_include_directories(freshflow_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(freshflow_lib PUBLIC Eigen3::Eigen PkgConfig::TOMLPP fmt::fmt
-                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX hypre::hypre)
+                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX hypre::hypre
+                      suitesparse::cholmod)
 target_compile_definitions(freshflow_lib PUBLIC FRESHFLOW_VERSION="${PROJECT_VERSION}")
 
 # The files the report page carries (src/report/assets.hpp), built into the library as string

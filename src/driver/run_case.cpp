@@ -186,6 +186,7 @@ int run_dimension(const RunOptions& options, io::CaseReader& reader,
     saved.wall_time_s = wall_time();
     auto c = make_checkpoint(solver, built.probes, std::move(saved), out);
     last_checkpoint = write_checkpoint(dir, c);
+    solver.forget_kept_setups();  // as a run resumed from it starts: bit-identical
   };
   InterruptGuard interrupts;
   try {

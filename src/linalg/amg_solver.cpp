@@ -175,6 +175,10 @@ HYPRE_Int keep_setup(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_Pa
 
 }  // namespace
 
+void AmgSolver::forget_setup() {
+  hierarchy_.reset();
+}
+
 SolveReport AmgSolver::solve(const SparseMatrix& a, const Vector& b, Vector& x,
                              const SparseSolverParams& params) {
   HypreRuntime::ensure();

@@ -43,6 +43,8 @@ class AmgSolver {
   SolveReport solve(const SparseMatrix& a, const Vector& b, Vector& x,
                     const SparseSolverParams& params);
   long setups() const { return setups_; }  ///< hierarchies built so far
+  /// Drops the kept hierarchy: the next solve sets one up.
+  void forget_setup();
 
  private:
   struct Hierarchy;

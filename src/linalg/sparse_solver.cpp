@@ -20,6 +20,8 @@ struct KeptTwoLevel {
   /// it has served `interval` solves; a kept one that fails is replaced and the solve repeated
   /// from `restart()`. Where no setup can be made (a zero diagonal, a coarse matrix that
   /// cannot be factored) the solve runs with Jacobi alone, solve(nullptr).
+  void forget() { ready = false; }
+
   template <class Solve, class Restart>
   SolveReport run(const SparseMatrix& a, int interval, Solve&& solve, Restart&& restart) {
     const bool kept =
@@ -157,6 +159,11 @@ SolveReport SparseSolver::solve_stacked(const SparseMatrix& a, const ColumnBlock
   if (params.preconditioner != Preconditioner::TwoLevel) return krylov(nullptr);
   const ColumnBlock guess = x;
   return two_level_->run(a, params.amg_setup_interval, krylov, [&] { x = guess; });
+}
+
+void SparseSolver::forget_kept_setups() {
+  amg_->forget_setup();
+  two_level_->forget();
 }
 
 long SparseSolver::amg_setups() const {

@@ -60,6 +60,9 @@ class SparseSolver {
   SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlock& x,
                             const SparseSolverParams& params);
   long amg_setups() const;  ///< multigrid hierarchies built so far
+  /// Drops the kept hierarchy or coarse space: the next solve sets one up, as a solver made
+  /// afresh (a resumed run's) does.
+  void forget_kept_setups();
 
  private:
   std::unique_ptr<AmgSolver> amg_;

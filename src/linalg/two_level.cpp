@@ -1,9 +1,45 @@
 #include "linalg/two_level.hpp"
 
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace freshflow::linalg {
+
+/// The coarse matrix's factors: Eigen's simplicial LDL^T, or CHOLMOD's supernodal LL^T for a
+/// large one. CHOLMOD's solve works in its one workspace, so its solves take turns (the
+/// viscosity components' BiCGSTAB solves run side by side on one preconditioner).
+struct TwoLevelPreconditioner::CoarseFactor {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> simplicial;
+  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> supernodal;
+  mutable std::mutex turn;
+
+  bool factor(const Eigen::SparseMatrix<double>& s) {
+    if (static_cast<std::size_t>(s.rows()) > kSupernodalRows) {
+      supernodal = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>>();
+      supernodal->compute(s);
+      if (supernodal->info() == Eigen::Success) return true;
+      supernodal.reset();
+    }
+    simplicial.compute(s);
+    return simplicial.info() == Eigen::Success;
+  }
+
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+    if (!supernodal) return simplicial.solve(b);
+    const std::lock_guard<std::mutex> hold(turn);
+    return supernodal->solve(b);
+  }
+};
+
+TwoLevelPreconditioner::TwoLevelPreconditioner() = default;
+TwoLevelPreconditioner::~TwoLevelPreconditioner() = default;
+TwoLevelPreconditioner::TwoLevelPreconditioner(TwoLevelPreconditioner&&) noexcept = default;
+TwoLevelPreconditioner& TwoLevelPreconditioner::operator=(TwoLevelPreconditioner&&) noexcept =
+    default;
+
 namespace {
 
 /// Calls f(j, |a_kj|) for every strong off-diagonal coupling of row k (two_level.hpp).
@@ -118,13 +154,12 @@ bool TwoLevelPreconditioner::setup(const SparseMatrix& a) {
   const Vector d = a.diagonal();
   if ((d.array() == 0.0).any()) return false;
   aggregate_rows(a);
-  cholesky_.reset();
+  coarse_.reset();
   if (coarse_rows_ == 0) return true;
   const Eigen::SparseMatrix<double> coarse = coarse_matrix(a);
   const Eigen::SparseMatrix<double> transposed = coarse.transpose();
-  cholesky_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(
-      0.5 * (coarse + transposed));
-  return cholesky_->info() == Eigen::Success;
+  coarse_ = std::make_unique<CoarseFactor>();
+  return coarse_->factor(0.5 * (coarse + transposed));
 }
 
 double TwoLevelPreconditioner::solve_coarse(const double* r, int columns,
@@ -139,7 +174,7 @@ double TwoLevelPreconditioner::solve_coarse(const double* r, int columns,
     if (aggregate_[k] >= 0)
       for (int c = 0; c < columns; ++c)
         restricted(aggregate_[k], c) += r[k * static_cast<std::size_t>(columns) + c];
-  e = cholesky_->solve(restricted);
+  e = coarse_->solve(restricted);
   return (restricted.array() * e.array()).sum();
 }
 

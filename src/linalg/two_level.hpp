@@ -23,14 +23,19 @@
 // The coarse solve is the Cholesky (LDL^T) factorization of A_c's symmetric part, exact for a
 // symmetric A. For the mildly nonsymmetric pressure system (dummy walls merged into their
 // sources: |A - A^T| / |A| about 1e-2) it takes the same iterations of BiCGSTAB as an LU of A_c
-// (14.4 a step on the 2 mm pipe) at about a third of the setup.
+// (14.4 a step on the 2 mm pipe) at about a third of the setup. Up to kSupernodalRows coarse
+// rows (every 2D case) it is Eigen's simplicial LDL^T; above, CHOLMOD's supernodal LL^T with
+// its fill-reducing ordering (Chen, Davis, Hager & Rajamanickam 2008), whose dense blocks
+// factor the 3D coarse matrices, whose factors fill in heavily, many times faster
+// (docs/performance.md, "The two-level preconditioner"); the simplicial one remains where the
+// supernodal one fails.
 //
 // The setup (the aggregates, A_c and its factorization) may serve several solves
 // (SparseSolver, sparse_solver.hpp): the particles move a fraction of a spacing a step, so an
 // earlier step's coarse space stays a good one, while the Jacobi part and the Krylov solver
 // always take the current matrix.
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/Sparse>
 #include <memory>
 #include <vector>
 
@@ -42,6 +47,13 @@ class TwoLevelPreconditioner {
  public:
   /// The strength threshold theta of the aggregation (above).
   static constexpr double kStrongCoupling = 0.25;
+  /// Coarse rows above which the supernodal factorization is taken (above).
+  static constexpr std::size_t kSupernodalRows = 2000;
+
+  TwoLevelPreconditioner();
+  ~TwoLevelPreconditioner();
+  TwoLevelPreconditioner(TwoLevelPreconditioner&&) noexcept;
+  TwoLevelPreconditioner& operator=(TwoLevelPreconditioner&&) noexcept;
 
   /// Aggregates A's rows, forms A_c and factors its symmetric part. Returns false when a
   /// diagonal entry is zero (no Jacobi) or the factorization fails.
@@ -63,7 +75,8 @@ class TwoLevelPreconditioner {
 
   std::vector<int> aggregate_;
   std::size_t coarse_rows_ = 0;
-  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> cholesky_;
+  struct CoarseFactor;  // simplicial or supernodal (two_level.cpp)
+  std::unique_ptr<CoarseFactor> coarse_;
 };
 
 }  // namespace freshflow::linalg

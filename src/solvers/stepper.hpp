@@ -46,6 +46,11 @@ class Stepper {
   /// The state to checkpoint, and the way back to it (same case, same particle count).
   virtual SolverState<D> state() const = 0;
   virtual void restore(SolverState<D> state) = 0;
+  /// Drops what the solves keep from step to step beyond the state (a multigrid hierarchy, a
+  /// two-level coarse space, `solver.*.amg_setup_interval`), so that the next step sets them up
+  /// as a solver restored from a checkpoint does: called when a checkpoint is written, it makes
+  /// the run and one resumed from that checkpoint continue bit-identically.
+  virtual void forget_kept_setups() {}
 
   /// The method's own numbers for the run's log line (n0; h, c0, ...).
   virtual std::string describe() const = 0;

@@ -94,6 +94,29 @@ TEST(Checkpoint, KilledRunResumesBitIdentical) {
   expect_same_run(reference, run);
 }
 
+TEST(Checkpoint, KilledRunWithAKeptCoarseSpaceResumesBitIdentical) {
+  // The pressure's two-level coarse space kept for 20 solves (the pipe cases' setting): the
+  // checkpoints (every 50 steps) fall inside a kept interval. The run drops its kept setup
+  // when it writes one, as the resumed run starts without it, so the two stay the same run.
+  ScratchDir scratch("ckpt_kill_kept");
+  const std::string kept = std::string(kCase) +
+                           "\n[solver.pressure]\npreconditioner = \"two_level\"\n"
+                           "amg_setup_interval = 20\n";
+  const auto path = scratch.write("kept_column.toml", kept).string();
+  const auto reference = scratch / "reference";
+  const auto r0 =
+      testing::run_freshflow("run " + path + kCaseArgs + " --out " + reference.string(), scratch);
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  const auto run = scratch / "killed";
+  const pid_t pid = spawn_run(run, path);
+  ASSERT_TRUE(testing::wait_for_checkpoint(run, pid)) << slurp(run.string() + ".log");
+  ASSERT_TRUE(testing::kill_hard(pid));
+  ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before it was killed";
+  const auto r = resume(run, scratch);
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_run(reference, run);
+}
+
 TEST(Checkpoint, KilledWcsphRunResumesBitIdentical) {
   // The same column under WCSPH (adaptive steps, about 2000 to 0.1 s): the resumed run takes
   // the same steps and lands on the same output times.

@@ -107,6 +107,45 @@ TEST(TwoLevel, CgIterationsStayFlatAcrossAViscosityJumpWhileJacobisGrow) {
   EXPECT_LT(3 * two_level[2], jacobi[2]);
 }
 
+/// Above kSupernodalRows coarse rows the coarse matrix is factored by CHOLMOD's supernodal
+/// Cholesky: its correction e solves A_c e = P^T r (A_c = P^T A P formed here from the
+/// aggregates) to round-off, and CG with it converges in the iterations of the small grids.
+TEST(TwoLevel, SupernodalCoarseSolveAboveItsThresholdIsExact) {
+  const int m = 160;  // 25 600 rows, aggregates of about 5: several thousand coarse rows
+  const SparseMatrix a = viscous_operator(m);
+  TwoLevelPreconditioner p;
+  ASSERT_TRUE(p.setup(a));
+  const std::size_t nc = p.coarse_rows();
+  ASSERT_GT(nc, TwoLevelPreconditioner::kSupernodalRows);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int k = 0; k < a.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(a, k); it; ++it)
+      t.emplace_back(p.aggregate(static_cast<std::size_t>(k)),
+                     p.aggregate(static_cast<std::size_t>(it.index())), it.value());
+  Eigen::SparseMatrix<double> coarse(static_cast<Eigen::Index>(nc), static_cast<Eigen::Index>(nc));
+  coarse.setFromTriplets(t.begin(), t.end());
+  const Vector r = smooth_field(m);
+  Eigen::MatrixXd e;
+  p.solve_coarse(r.data(), 1, e);
+  Eigen::VectorXd restricted = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nc));
+  for (std::size_t k = 0; k < p.rows(); ++k) restricted[p.aggregate(k)] += r[k];
+  EXPECT_LT((coarse * e.col(0) - restricted).norm(), 1e-10 * restricted.norm());
+
+  const Vector exact = smooth_field(m);
+  const Vector b = a * exact;
+  Vector u;
+  const auto report = solve(
+      a, b, u, {KrylovMethod::ConjugateGradient, Preconditioner::TwoLevel, 1e-10, 2000, false});
+  ASSERT_TRUE(report.converged);
+  EXPECT_LT((u - exact).norm(), 1e-10 * b.norm());
+  Vector small_u;
+  const SparseMatrix small = viscous_operator(32);
+  const auto small_report =
+      solve(small, small * smooth_field(32), small_u,
+            {KrylovMethod::ConjugateGradient, Preconditioner::TwoLevel, 1e-10, 2000, false});
+  EXPECT_LE(report.iterations, small_report.iterations + small_report.iterations / 2);
+}
+
 TEST(TwoLevel, BiCgStabSolvesANonsymmetricSystem) {
   const int m = 48;
   const SparseMatrix a = viscous_operator(m, 200.0);

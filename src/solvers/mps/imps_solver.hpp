@@ -72,6 +72,11 @@ class ImpsSolver : private SolverCore<D> {
   /// continues exactly where that one stood, without sorting the particles again.
   ImpsState<D> state() const;
   void restore(ImpsState<D> state);
+  /// Drops the solves' kept multigrid hierarchies and coarse spaces (Stepper::forget_kept_setups).
+  void forget_kept_setups() {
+    poisson_.forget_kept_setups();
+    viscous_operator_->forget_kept_setups();
+  }
 
   /// Advances one time step, running its stages (stages.hpp, docs/stages.md) in order;
   /// throws RunError (what, when, where) when the step fails.

@@ -31,6 +31,7 @@ class ImpsStepper final : public Stepper<D> {
   }
   SolverState<D> state() const override { return solver_.state(); }
   void restore(SolverState<D> state) override { solver_.restore(std::move(state)); }
+  void forget_kept_setups() override { solver_.forget_kept_setups(); }
   std::vector<std::string> warnings() const override { return solver_.warnings(); }
   std::string describe() const override {
     return fmt::format("n0 {:.6g}", solver_.operators().n0());

@@ -48,6 +48,8 @@ class ProjectedViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& velocity,
                                               const std::vector<Vec<D>>& centres) const override;
 
+  void forget_kept_setups() override { solver_.forget_kept_setups(); }
+
  private:
   FluidUnknowns unknowns_;
   linalg::SparseMatrix matrix_;

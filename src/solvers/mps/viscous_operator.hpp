@@ -70,6 +70,10 @@ class ViscousOperator {
                                                       const Particles<D>& particles,
                                                       const std::vector<Vec<D>>& velocity,
                                                       const std::vector<Vec<D>>& centres) const = 0;
+
+  /// Drops the solver's kept multigrid hierarchy or two-level coarse space, so that the next
+  /// solve sets one up as a resumed run's does (Stepper::forget_kept_setups).
+  virtual void forget_kept_setups() = 0;
 };
 
 }  // namespace freshflow

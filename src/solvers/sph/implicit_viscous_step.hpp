@@ -46,6 +46,8 @@ class SphImplicitViscosity {
                             const linalg::SparseSolverParams& params,
                             const std::vector<Vec<D>>& wall_velocity,
                             std::vector<Vec<D>>& velocity);
+  /// Drops the solver's kept multigrid hierarchy or two-level coarse space (a checkpoint).
+  void forget_kept_setups() { solver_.forget_kept_setups(); }
 
  private:
   FluidUnknowns unknowns_;

@@ -75,6 +75,7 @@ class WcsphSolver final : public Stepper<D>, private SolverCore<D> {
   std::span<const WallReaction<D>> wall_reactions() const override { return reactions_; }
   SolverState<D> state() const override;
   void restore(SolverState<D> state) override;
+  void forget_kept_setups() override { implicit_viscosity_.forget_kept_setups(); }
   std::string describe() const override;
   std::vector<std::string> warnings() const override;
 
