@@ -20,8 +20,6 @@ struct KeptTwoLevel {
   /// it has served `interval` solves; a kept one that fails is replaced and the solve repeated
   /// from `restart()`. Where no setup can be made (a zero diagonal, a coarse matrix that
   /// cannot be factored) the solve runs with Jacobi alone, solve(nullptr).
-  void forget() { ready = false; }
-
   template <class Solve, class Restart>
   SolveReport run(const SparseMatrix& a, int interval, Solve&& solve, Restart&& restart) {
     const bool kept =
@@ -37,6 +35,9 @@ struct KeptTwoLevel {
     }
     return report;
   }
+
+  /// Drops the kept setup: the next run sets one up.
+  void forget() { ready = false; }
 
  private:
   bool set_up(const SparseMatrix& a) {

@@ -40,6 +40,10 @@ TwoLevelPreconditioner::TwoLevelPreconditioner(TwoLevelPreconditioner&&) noexcep
 TwoLevelPreconditioner& TwoLevelPreconditioner::operator=(TwoLevelPreconditioner&&) noexcept =
     default;
 
+bool TwoLevelPreconditioner::supernodal() const {
+  return coarse_ && coarse_->supernodal;
+}
+
 namespace {
 
 /// Calls f(j, |a_kj|) for every strong off-diagonal coupling of row k (two_level.hpp).

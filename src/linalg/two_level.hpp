@@ -25,10 +25,10 @@
 // sources: |A - A^T| / |A| about 1e-2) it takes the same iterations of BiCGSTAB as an LU of A_c
 // (14.4 a step on the 2 mm pipe) at about a third of the setup. Up to kSupernodalRows coarse
 // rows (every 2D case) it is Eigen's simplicial LDL^T; above, CHOLMOD's supernodal LL^T with
-// its fill-reducing ordering (Chen, Davis, Hager & Rajamanickam 2008), whose dense blocks
-// factor the 3D coarse matrices, whose factors fill in heavily, many times faster
-// (docs/performance.md, "The two-level preconditioner"); the simplicial one remains where the
-// supernodal one fails.
+// its fill-reducing ordering (Chen, Davis, Hager & Rajamanickam 2008). A 3D coarse matrix fills
+// in heavily, and factoring the fill in dense blocks halved the step of the 3D column of 1e6
+// fluid particles (docs/performance.md, "The two-level preconditioner"); the simplicial
+// factors remain where the supernodal ones fail.
 //
 // The setup (the aggregates, A_c and its factorization) may serve several solves
 // (SparseSolver, sparse_solver.hpp): the particles move a fraction of a spacing a step, so an
@@ -68,6 +68,8 @@ class TwoLevelPreconditioner {
   int aggregate(std::size_t k) const { return aggregate_[k]; }
   std::size_t rows() const { return aggregate_.size(); }
   std::size_t coarse_rows() const { return coarse_rows_; }
+  /// Whether the coarse matrix's factors are the supernodal ones (above).
+  bool supernodal() const;
 
  private:
   void aggregate_rows(const SparseMatrix& a);

@@ -67,6 +67,7 @@ TEST(TwoLevel, AggregatesCoverEveryCoupledRowOnceAndLeaveUncoupledRowsOut) {
   a.prune(0.0);
   TwoLevelPreconditioner p;
   ASSERT_TRUE(p.setup(a));
+  EXPECT_FALSE(p.supernodal());  // a small coarse matrix keeps the simplicial factors
   std::vector<int> members(p.coarse_rows(), 0);
   for (std::size_t k = 0; k < p.rows(); ++k) {
     if (k < static_cast<std::size_t>(m)) {
@@ -109,7 +110,7 @@ TEST(TwoLevel, CgIterationsStayFlatAcrossAViscosityJumpWhileJacobisGrow) {
 
 /// Above kSupernodalRows coarse rows the coarse matrix is factored by CHOLMOD's supernodal
 /// Cholesky: its correction e solves A_c e = P^T r (A_c = P^T A P formed here from the
-/// aggregates) to round-off, and CG with it converges in the iterations of the small grids.
+/// aggregates) to round-off, and CG with it takes at most 1.5 times the iterations of a 32^2 grid.
 TEST(TwoLevel, SupernodalCoarseSolveAboveItsThresholdIsExact) {
   const int m = 160;  // 25 600 rows, aggregates of about 5: several thousand coarse rows
   const SparseMatrix a = viscous_operator(m);
@@ -117,6 +118,7 @@ TEST(TwoLevel, SupernodalCoarseSolveAboveItsThresholdIsExact) {
   ASSERT_TRUE(p.setup(a));
   const std::size_t nc = p.coarse_rows();
   ASSERT_GT(nc, TwoLevelPreconditioner::kSupernodalRows);
+  ASSERT_TRUE(p.supernodal());
   std::vector<Eigen::Triplet<double>> t;
   for (int k = 0; k < a.outerSize(); ++k)
     for (SparseMatrix::InnerIterator it(a, k); it; ++it)
