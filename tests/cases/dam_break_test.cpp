@@ -152,13 +152,18 @@ TEST(DamBreak, ImplicitGhostsHoldTheViscousCollapseAtTwiceTheThesisStep) {
   // case at a quarter of its particles. With lagged ghosts (`--set mps.no_slip_ghosts=lagged`)
   // the bottom row slides off the floor and the run blows up at t = 0.176 s (measured,
   // docs/dam_break.md); with the ghosts inside the solve the collapse stays as slow as at 1e-3 s
-  // (largest speed 0.32 m/s at 0.1 s there).
+  // (largest speed 0.32 m/s at 0.1 s there). As the front thins over the floor the mirrors'
+  // stencils stay bounded (WallGhosts::kStencilBound), and with them the viscosity's BiCGSTAB:
+  // 13-15 iterations a step to 0.8 s, where unbounded stencils took 39-65 a step after 0.3 s.
   ScratchDir scratch("dam_break_stiff");
   const auto summary = run_case("cases/verification/dam_break_viscous.toml",
-                                "--set run.time_step=0.002 --set run.end_time=0.3", scratch);
+                                "--set run.time_step=0.002 --set run.end_time=0.8", scratch);
   ASSERT_EQ(summary["status"], "finished");
   const auto speed = testing::read_series(scratch / "run" / "timeseries.csv", "max_speed_m_s");
   for (const auto& [t, v] : speed) ASSERT_LT(v, 0.6) << "t = " << t;
+  const auto iterations =
+      testing::read_series(scratch / "run" / "timeseries.csv", "viscosity_iterations");
+  for (const auto& [t, n] : iterations) EXPECT_LE(n, 25) << "t = " << t;
   const auto front = testing::read_series(scratch / "run" / "timeseries.csv", "front_position_m");
   EXPECT_GT(front.back().second, 0.2 + 0.01);
   EXPECT_EQ(summary["stray_fluid_particles"].get<long>(), 0);

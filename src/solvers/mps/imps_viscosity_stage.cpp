@@ -76,11 +76,23 @@ void ImpsSolver<D>::set_ghost_velocities() {
     }
     Vec<D> slope = Vec<D>::Zero();  // M^-1 (m - centroid)
     if (resolves_all_directions<D>(moment, 1e-6)) slope = moment.inverse() * (mirror - centroid);
-    for (auto f : search_.near_neighbors(s)) {
-      if (particles_.type[f] != ParticleType::Fluid) continue;
-      const double w = ops_.kernel().weight((x[f] - x[s]).norm());
-      if (w == 0.0) continue;
-      g.stencil[s].emplace_back(f, w / weight + w * (x[f] - centroid).dot(slope));
+    const auto fill_stencil = [&] {
+      g.stencil[s].clear();
+      double total = 0.0;  // sum |c_sf|
+      for (auto f : search_.near_neighbors(s)) {
+        if (particles_.type[f] != ParticleType::Fluid) continue;
+        const double w = ops_.kernel().weight((x[f] - x[s]).norm());
+        if (w == 0.0) continue;
+        const double c = w / weight + w * (x[f] - centroid).dot(slope);
+        g.stencil[s].emplace_back(f, c);
+        total += std::abs(c);
+      }
+      return total;
+    };
+    // An extrapolation, not an interpolation, where the fluid thins over the wall: Shepard's mean.
+    if (fill_stencil() > WallGhosts<D>::kStencilBound) {
+      slope.setZero();
+      fill_stencil();
     }
     // The wall's own velocity at the mirror point, not at s: the no-slip condition is on the
     // velocity relative to the wall's rigid motion V(x), w = u - V, odd across the surface. For
