@@ -27,13 +27,13 @@ namespace freshflow {
 template <int D>
 struct WallGhosts {
   /// The largest sum_f |c_sf| a mirror's linearly corrected stencil may have; above it the
-  /// stencil is Shepard's mean (c_sf = w_sf / W_s, summing to 1). On a full lattice the sum is
-  /// about 1.05. Where the fluid thins over the wall (a collapse's front on its no-slip floor)
-  /// the moment M_s is nearly singular across the film, the correction extrapolates with large
-  /// weights of both signs, and the implicit viscosity's matrix, which takes gain_j c_sf into
-  /// its rows, lost what made it easy: on the 2 mm viscous collapse its iterations grew from 13
-  /// to 80 a step (204 at most) after 0.5 s, and stay at 13-15 with the bound
-  /// (docs/dam_break.md, "Where the fluid thins over the floor").
+  /// stencil is Shepard's mean (c_sf = w_sf / W_s, summing to 1). For a flat wall of the
+  /// lattice the sum is about 1.05 (its four fluid neighbours within 2.1 l0). Where the fluid thins
+  /// over the wall (a collapse's front on its no-slip floor) the moment M_s is nearly singular
+  /// across the film, the correction extrapolates with large weights of both signs, and the
+  /// implicit viscosity's matrix, which takes gain_j c_sf into its rows, lost what made it easy: on
+  /// the 2 mm viscous collapse its iterations grew from 13 to 80 a step (204 at most) after 0.5 s,
+  /// and stay at 13-15 with the bound (docs/dam_break.md, "Where the fluid thins over the floor").
   static constexpr double kStencilBound = 2.0;
 
   /// Per particle: offset_j and gain_j (walls only; gain 0 where no mirror was found, and for
