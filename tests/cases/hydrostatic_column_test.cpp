@@ -37,7 +37,7 @@ TEST(HydrostaticColumn, TwoDimensional) {
 }
 
 TEST(HydrostaticColumn, ThreeDimensional) {
-  // With the pressure predictor (docs/imps.md): 0.052 spacing; without it the box's top edges
+  // With the pressure predictor (docs/imps.md): 0.051 spacing; without it the box's top edges
   // drift 0.33 in 2 s.
   ScratchDir scratch("hydrostatic_3d");
   const auto summary = run_column("--set run.dimension=3", scratch);
