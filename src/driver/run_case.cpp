@@ -1,6 +1,7 @@
 #include "driver/run_case.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
@@ -245,6 +246,18 @@ bool report_finished(const fs::path& dir) {
   return true;
 }
 
+/// One malloc arena for every thread, for an I-MPS run; called before its first parallel loop.
+/// Its step allocates its matrices anew, and with glibc's arena a thread the memory freed in the
+/// worker's arena was not taken again: the 3D column of 1e5 fluid particles on 2 threads peaked
+/// at 1.45 GB against 1.03 GB with one arena (1.01 GB on one thread), its step 1680 against
+/// 1448 ms. WCSPH keeps glibc's default: one arena made its 2D L-flow 6 % slower (7.05 against
+/// 6.65 s for 1 s; docs/performance.md, "The step's memory").
+void use_one_malloc_arena() {
+#ifdef __GLIBC__
+  mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
 }  // namespace
 
 int run_case(const RunOptions& options) {
@@ -262,6 +275,7 @@ int run_case(const RunOptions& options) {
                                  : (fs::path(options.resume_dir) / "case.toml").string());
   for (const auto& assignment : options.overrides) reader.set_override(assignment);
   const auto config = config::read_case(reader);
+  if (config.run.method == "imps") use_one_malloc_arena();
   return config.run.dimension == 3 ? run_dimension<3>(options, reader, config)
                                    : run_dimension<2>(options, reader, config);
 }
