@@ -247,7 +247,7 @@ bool report_finished(const fs::path& dir) {
 }
 
 /// One malloc arena for every thread, for an I-MPS run; called before its first parallel loop.
-/// Its step allocates its matrices anew, and with glibc's arena a thread the memory freed in the
+/// Its step allocates its matrices anew, and with glibc's arena for each thread the memory freed in
 /// worker's arena was not taken again: the 3D column of 1e5 fluid particles on 2 threads peaked
 /// at 1.45 GB against 1.03 GB with one arena (1.01 GB on one thread), its step 1680 against
 /// 1448 ms. WCSPH keeps glibc's default: one arena made its 2D L-flow 6 % slower (7.05 against
