@@ -15,6 +15,9 @@
 //   relaxed by gamma (Tanaka & Masunaga 2010). Smoother, but the Laplacian is not the
 //   divergence of the gradient, so the pressure it gives at rest is off by a factor of order one
 //   near walls, and only gamma pulls it back (docs/imps.md).
+// An aggregate's member has no density error of its own on the right side (unless another
+// body's member is within re): the rigid update undoes whatever the pressure moves it by
+// (pressure_poisson.cpp, docs/dpmp.md).
 // Free-surface particles are Dirichlet nodes with P = 0; first-layer walls solve the same
 // equation; a dummy wall d takes the pressure of its nearest first-layer particle s plus the
 // hydrostatic difference between them,
