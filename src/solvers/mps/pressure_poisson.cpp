@@ -18,28 +18,15 @@ bool PressurePoisson<D>::has_row(const Particles<D>& p, std::size_t i) {
   return t == ParticleType::Fluid || (t == ParticleType::Wall && p.wall_layer[i] == 0);
 }
 
-namespace {
-
-/// Whether particle i's row asks for its own number density n0. A member of a rigid body
-/// (an aggregate, Particles::body) does not, unless a member of another body is within re:
-/// whatever the pressure moves a member by, the rigid update puts it back into its body
-/// (rigid_clusters.hpp), so the member cannot correct its own density error (the fluid sliding
-/// past the lattice steps of the body's surface), and that error returned every step as a
-/// pressure of order error / dt^2 that slowed a settling aggregate the more, the shorter the
-/// step (docs/dpmp.md). The fluid's rows around the body still correct the fluid's density,
-/// and a wall's rows the density at the wall; two bodies that meet have no fluid row between
-/// them, so there the members keep their source (contact).
 template <int D>
-bool asks_own_density(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
-                      std::size_t i) {
+bool PressurePoisson<D>::asks_own_density(const Particles<D>& particles,
+                                          const NeighborSearch<D>& neighbors, std::size_t i) {
   const int body = particles.body[i];
   if (body < 0) return true;
   for (auto j : neighbors.near_neighbors(i))
     if (particles.body[j] >= 0 && particles.body[j] != body) return true;
   return false;
 }
-
-}  // namespace
 
 template <int D>
 void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOperators<D>& ops,

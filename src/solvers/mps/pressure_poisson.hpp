@@ -15,9 +15,8 @@
 //   relaxed by gamma (Tanaka & Masunaga 2010). Smoother, but the Laplacian is not the
 //   divergence of the gradient, so the pressure it gives at rest is off by a factor of order one
 //   near walls, and only gamma pulls it back (docs/imps.md).
-// An aggregate's member has no density error of its own on the right side (unless another
-// body's member is within re): the rigid update undoes whatever the pressure moves it by
-// (pressure_poisson.cpp, docs/dpmp.md).
+// An aggregate's member has no density error of its own on the right side unless another
+// body's member is within re (asks_own_density below).
 // Free-surface particles are Dirichlet nodes with P = 0; first-layer walls solve the same
 // equation; a dummy wall d takes the pressure of its nearest first-layer particle s plus the
 // hydrostatic difference between them,
@@ -62,6 +61,18 @@ class PressurePoisson {
   /// step (a kept multigrid hierarchy needs that, amg_solver.hpp) and its solution is the one
   /// of the unknowns alone.
   static bool has_row(const Particles<D>& p, std::size_t i);
+  /// Whether particle i's row asks for its own number density n0 (the density source). A
+  /// member of a rigid body (an aggregate, Particles::body) does not, unless a member of another
+  /// body is within re (`neighbors`' near list): whatever the pressure moves a member by, the
+  /// rigid update puts it back into its body (rigid_clusters.hpp), so the member cannot
+  /// correct its own density error (the fluid sliding past the lattice steps of the body's
+  /// surface), and that error returned every step as a pressure of order error / dt^2 that
+  /// slowed a settling aggregate the more, the shorter the step (docs/dpmp.md). The fluid's rows
+  /// around the body still correct the fluid's density, and a wall's rows the density at the
+  /// wall; two bodies that meet have no fluid row between them, so there the members keep their
+  /// source (contact).
+  static bool asks_own_density(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
+                               std::size_t i);
 
   /// Assembles and solves; writes the pressure of every particle (surface 0, dummies copied).
   /// The previous pressures are the initial guess.
