@@ -52,7 +52,7 @@ void FreeSurface<D>::classify(const std::vector<Vec<D>>& x,
 /// The Jacobi estimate of row i of the pressure equation (pressure_poisson.cpp) with the
 /// neighbours' last pressures: (sum_j a_ij P^n_j + s_i) / sum_j a_ij,
 /// a_ij = C_P w_P(r_ij) 2 / (rho_i + rho_j), s_i = gamma (n* - n0) / (n0 kappa dt^2), or 0
-/// where the row has no density source (an aggregate's member, PressurePoisson::asks_own_density).
+/// where the row has no density source (PressurePoisson::density_error, the row's own).
 template <int D>
 double FreeSurface<D>::gap_pressure_estimate(std::size_t i, const std::vector<Vec<D>>& x,
                                              const MpsOperators<D>& ops,
@@ -71,10 +71,9 @@ double FreeSurface<D>::gap_pressure_estimate(std::size_t i, const std::vector<Ve
   }
   if (diagonal == 0.0) return -1.0;
   const double dt = in.time_step;
-  const double source = PressurePoisson<D>::asks_own_density(particles, search, i)
-                            ? in.density_relaxation * (n_star - ops.n0()) /
-                                  (ops.n0() * ops.dilation_sensitivity() * dt * dt)
-                            : 0.0;
+  const double source = in.density_relaxation *
+                        PressurePoisson<D>::density_error(particles, search, ops, i, n_star) /
+                        (dt * dt);
   return (pull + source / ops.pressure_laplacian_coefficient()) / diagonal;
 }
 

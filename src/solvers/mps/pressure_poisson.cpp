@@ -29,6 +29,15 @@ bool PressurePoisson<D>::asks_own_density(const Particles<D>& particles,
 }
 
 template <int D>
+double PressurePoisson<D>::density_error(const Particles<D>& particles,
+                                         const NeighborSearch<D>& neighbors,
+                                         const MpsOperators<D>& ops, std::size_t i, double n) {
+  return asks_own_density(particles, neighbors, i)
+             ? (n - ops.n0()) / (ops.n0() * ops.dilation_sensitivity())
+             : 0.0;
+}
+
+template <int D>
 void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOperators<D>& ops,
                                   const Particles<D>& particles) {
   const std::size_t n = particles.size();
@@ -79,10 +88,8 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
             ? 0.0
             : problem.divergence_weight *
                   ops.divergence(i, x, problem.velocity, problem.neighbors.near_neighbors(i));
-    const double density_error =
-        asks_own_density(particles, problem.neighbors, i)
-            ? (problem.number_density[i] - ops.n0()) / (ops.n0() * ops.dilation_sensitivity())
-            : 0.0;
+    const double density_error = PressurePoisson<D>::density_error(
+        particles, problem.neighbors, ops, i, problem.number_density[i]);
     rhs_[static_cast<Eigen::Index>(k)] =
         -divergence / dt + problem.density_relaxation * density_error / (dt * dt) + known;
   };

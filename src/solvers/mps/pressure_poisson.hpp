@@ -73,6 +73,10 @@ class PressurePoisson {
   /// source (contact).
   static bool asks_own_density(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
                                std::size_t i);
+  /// Row i's density error (n - n0) / (n0 kappa) for its number density n, or 0 where the row
+  /// asks nothing for its own density (asks_own_density); the right side takes gamma / dt^2 of it.
+  static double density_error(const Particles<D>& particles, const NeighborSearch<D>& neighbors,
+                              const MpsOperators<D>& ops, std::size_t i, double n);
 
   /// Assembles and solves; writes the pressure of every particle (surface 0, dummies copied).
   /// The previous pressures are the initial guess.
