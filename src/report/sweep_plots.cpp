@@ -9,6 +9,7 @@ namespace freshflow::report {
 std::vector<Plot> sweep_plots(const std::vector<RunDirectory>& runs) {
   struct Point {
     double q, sim, theory, thesis;
+    bool two_phase;  // the run's concrete is mortar plus aggregate clusters
   };
   std::vector<Point> points;
   std::set<double> rates;
@@ -22,7 +23,7 @@ std::vector<Plot> sweep_plots(const std::vector<RunDirectory>& runs) {
     const auto thesis = theory.value("thesis", nlohmann::json::object());
     points.push_back({q.get<double>(), s["piston_pressure_pa"].get<double>(),
                       theory.value("piston_pressure_pa", NAN),
-                      thesis.value("piston_pressure_pa", NAN)});
+                      thesis.value("piston_pressure_pa", NAN), s.value("ca_count", 0) > 0});
     rates.insert(q.get<double>());
   }
   if (rates.size() < 2) return {};
@@ -32,18 +33,26 @@ std::vector<Plot> sweep_plots(const std::vector<RunDirectory>& runs) {
             "Q (cm3/s)",
             "piston pressure (Pa)",
             "Each point one run's mean over its last averaging window; the lines the steady "
-            "theory and the thesis at the same flow rates.",
+            "theory and the thesis at the same flow rates (of the mixture's mean density where "
+            "the run has aggregate).",
             {}};
-  Series sim{"simulated", SeriesKind::Experiment, 0, {}, {}},
+  const bool both =
+      std::any_of(points.begin(), points.end(), [](auto& p) { return p.two_phase; }) &&
+      std::any_of(points.begin(), points.end(), [](auto& p) { return !p.two_phase; });
+  Series one{both ? "one phase" : "simulated", SeriesKind::Experiment, 0, {}, {}},
+      two{both ? "mortar + aggregate (DPMP)" : "simulated", SeriesKind::Experiment, 1, {}, {}},
       theory{"theory", SeriesKind::Theory, 0, {}, {}},
       thesis{"thesis", SeriesKind::Thesis, 0, {}, {}};
+  std::set<double> drawn;  // one theory point per flow rate
   for (const auto& p : points) {
     const double q = 1e6 * p.q;  // cm3/s, as the thesis gives flow rates
+    auto& sim = p.two_phase ? two : one;
     sim.x.push_back(q), sim.y.push_back(p.sim);
+    if (!drawn.insert(p.q).second) continue;
     if (std::isfinite(p.theory)) theory.x.push_back(q), theory.y.push_back(p.theory);
     if (std::isfinite(p.thesis)) thesis.x.push_back(q), thesis.y.push_back(p.thesis);
   }
-  for (auto* s : {&sim, &theory, &thesis})
+  for (auto* s : {&one, &two, &theory, &thesis})
     if (!s->x.empty()) plot.series.push_back(std::move(*s));
   return {std::move(plot)};
 }

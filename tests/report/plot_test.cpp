@@ -119,5 +119,25 @@ TEST(SweepPlots, PlotsPistonPressureAgainstFlowRateOfSeveralPipeRuns) {
   EXPECT_TRUE(sweep_plots(runs).empty());
 }
 
+TEST(SweepPlots, OnePhaseAndTwoPhaseRunsAreSeparateSeriesOverOneTheory) {
+  std::vector<RunDirectory> runs(4);
+  const double rates[] = {0.0005, 0.0005, 0.0015, 0.0015};
+  for (int k = 0; k < 4; ++k) {
+    runs[k].case_values = {{"geometry", {{"kind", "pipe"}}}, {"pipe", {{"flow_rate", rates[k]}}}};
+    runs[k].summary = {{"piston_pressure_pa", 1000.0 + k},
+                       {"ca_count", k % 2 == 1 ? 114 : 0},
+                       {"theory", {{"piston_pressure_pa", 900.0 * (k / 2 + 1)}}}};
+  }
+  const auto plots = sweep_plots(runs);
+  ASSERT_EQ(plots.size(), 1u);
+  ASSERT_EQ(plots[0].series.size(), 3u);  // one phase, two phases, theory
+  EXPECT_EQ(plots[0].series[0].label, "one phase");
+  EXPECT_EQ(plots[0].series[0].y, (std::vector<double>{1000.0, 1002.0}));
+  EXPECT_EQ(plots[0].series[1].label, "mortar + aggregate (DPMP)");
+  EXPECT_EQ(plots[0].series[1].y, (std::vector<double>{1001.0, 1003.0}));
+  EXPECT_NE(plots[0].series[0].run, plots[0].series[1].run);              // told apart by colour
+  EXPECT_EQ(plots[0].series[2].y, (std::vector<double>{900.0, 1800.0}));  // once a flow rate
+}
+
 }  // namespace
 }  // namespace freshflow::report
