@@ -82,6 +82,44 @@ TEST(SettlingGeometry, ARandomAggregateKeepsItsVolumeButNotTheDisc) {
   EXPECT_NE(members(2), a);
 }
 
+// The 3D tube: the mortar is the lattice points within the tube's radius of the axis and
+// above the floor; every first-layer wall point is less than a spacing behind the circle or
+// the floor; the theory's radius is that of the circle of the mortar's cross-section area
+// (20 spacings across: 316 cells, 25.08 mm for 25 mm).
+TEST(SettlingGeometry, TheTubeIsTheLatticeCircleWithItsWallsAndFloor) {
+  SettlingParams p;
+  p.tube = true;
+  p.box_width = 0.05, p.box_height = 0.02, p.release_height = 0.01, p.aggregate_diameter = 0.01;
+  const double l0 = 0.0025, radius = 0.025;
+  const auto built = build_settling<3>(p, 2730.0, l0, 3);
+  const auto& particles = built.particles;
+  long fluid = 0, members = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto& x = particles.position[i];
+    const double r = std::hypot(x[0] - radius, x[1] - radius);
+    if (particles.type[i] == ParticleType::Fluid) {
+      ++fluid, members += particles.body[i] == 0;
+      EXPECT_LT(r, radius);
+      EXPECT_GT(x[2], 0.0);
+      EXPECT_LT(x[2], p.box_height);
+    } else {
+      EXPECT_TRUE(r >= radius || x[2] < 0.0);
+      if (particles.wall_layer[i] == 0) {
+        const bool side = r >= radius && r<radius + l0, floor = x[2]> - l0;
+        EXPECT_TRUE(side || floor) << r << " " << x[2];
+      }
+      EXPECT_LT(particles.wall_layer[i], 3);
+    }
+  }
+  EXPECT_EQ(fluid, 316 * 8);  // 8 rows of the lattice circle
+  EXPECT_GT(members, 0);
+  const double r_lattice = std::sqrt(316.0 / std::numbers::pi) * l0;
+  EXPECT_NEAR(settling_wall_radius(p, l0), r_lattice, 1e-12);
+  EXPECT_NEAR(r_lattice, 0.02508, 1e-5);
+  p.tube = false;
+  EXPECT_DOUBLE_EQ(settling_wall_radius(p, l0), radius);
+}
+
 // A short run of the verification case: the aggregate sinks from rest, stays one rigid body,
 // and the summary carries the theory for its equivalent diameter.
 TEST(SettlingRun, TheAggregateSinksAndTheSummaryHasItsTheory) {
@@ -109,7 +147,8 @@ TEST(SettlingInput, AnAggregateThatDoesNotFitIsRefusedNamingTheKey) {
            {"settling.aggregate_diameter=0.1", "settling.aggregate_diameter"},
            {"settling.release_height=0.095", "settling.release_height"},
            {"aggregate.density=2000", "aggregate.density"},
-           {"run.method=wcsph", "run.method"}}) {
+           {"run.method=wcsph", "run.method"},
+           {"settling.container=tube", "settling.container"}}) {  // a 3D container
     const auto result = testing::run_freshflow(base + set, scratch);
     EXPECT_EQ(result.code, 2) << set;
     EXPECT_NE(result.err.find(key), std::string::npos) << result.err;

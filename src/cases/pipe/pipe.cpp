@@ -1,43 +1,17 @@
 #include "cases/pipe/pipe.hpp"
 
-#include <array>
 #include <cmath>
 #include <numbers>
 
 #include "cases/container.hpp"
+#include "cases/cross_section.hpp"
 
 namespace freshflow {
-
-namespace {
-
-/// Calls f(offset) for every cross-section lattice point within `reach` of the axis: points
-/// at (i + 1/2 - n/2) l0 per axis, n = round(2 R / l0) cells across, so the lattice is
-/// symmetric about the axis and a 2D channel holds n whole cells.
-template <int D, class F>
-void for_each_cross_point(double radius, double reach, double spacing, F&& f) {
-  const int n = std::max(1, static_cast<int>(std::lround(2.0 * radius / spacing)));
-  const int extra = static_cast<int>(std::ceil((reach - radius) / spacing)) + 1;
-  Vec<D> x = Vec<D>::Zero();
-  std::array<int, 2> k{-extra, -extra};
-  const int hi = n + extra;
-  while (true) {
-    for (int a = 0; a + 1 < D; ++a) x[a] = (k[a] + 0.5 - 0.5 * n) * spacing;
-    if (axis_distance<D>(x) < reach) f(x);
-    int a = 0;
-    while (a + 1 < D && ++k[a] >= hi) k[a] = -extra, ++a;
-    if (a + 1 == D) break;
-  }
-}
-
-}  // namespace
 
 template <int D>
 double simulated_pipe_radius(const PipeParams& p, double spacing) {
   if (D == 2) return 0.5 * spacing * std::max(1L, std::lround(2.0 * p.bulk_radius() / spacing));
-  long inside = 0;  // 3D: the radius of the circle with the fluid's cross-section area
-  for_each_cross_point<D>(p.bulk_radius(), p.bulk_radius(), spacing,
-                          [&](const Vec<D>&) { ++inside; });
-  return std::sqrt(static_cast<double>(inside) / std::numbers::pi) * spacing;
+  return lattice_tube_radius(p.bulk_radius(), spacing);
 }
 
 template <int D>

@@ -21,6 +21,7 @@
 
 #include "analysis/pipe_theory.hpp"
 #include "analysis/probe.hpp"
+#include "cases/cross_section.hpp"
 #include "solvers/case_particles.hpp"
 
 namespace freshflow {
@@ -49,14 +50,6 @@ struct PipeParams {
     return fill_length + piston_speed() * end_time + 5.0 * spacing;
   }
 };
-
-/// Distance of a point from the pipe's axis (the vertical line through the origin).
-template <int D>
-double axis_distance(const Vec<D>& x) {
-  double s = 0.0;
-  for (int a = 0; a + 1 < D; ++a) s += x[a] * x[a];
-  return std::sqrt(s);
-}
 
 /// The bulk radius the lattice holds: 2D, half of round(2 (R - delta) / l0) spacings; 3D, the
 /// radius of the circle with the area of the fluid's lattice cells. The theory uses it.

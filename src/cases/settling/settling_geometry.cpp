@@ -56,6 +56,11 @@ std::unique_ptr<const Geometry> read_settling(io::CaseReader& r, const CaseConte
     for (const char* key : {"settling.shape_roughness", "settling.shape_modes"})
       r.set_aside(key, "the aggregate shape \"random\", not the chosen \"round\"");
   }
+  p.tube = r.choice("settling.container", "box", {"box", "tube"}) == "tube";
+  if (p.tube && c.run.dimension != 3)
+    throw InputError("settling.container",
+                     "\"tube\" is a 3D container (a circular tube); in 2D the container is the "
+                     "channel between two walls: give \"box\"");
   p.box_width = read_span(r, "settling.box_width", c.run.spacing);
   p.box_height = read_span(r, "settling.box_height", c.run.spacing);
   const double d = p.aggregate_diameter;

@@ -76,10 +76,10 @@ class SettlingProbe final : public Probe<D> {
     const double a = 0.5 * equivalent_diameter();
     const double drho = phases_.aggregate_density - phases_.mortar_density;
     const double mu = phases_.mortar_plastic_viscosity;
+    const double wall = settling_wall_radius(params_, spacing_);
     if constexpr (D == 2)
-      return mixture::cylinder_between_walls_speed(drho, a, 0.5 * params_.box_width, mu,
-                                                   phases_.gravity);
-    return mixture::sphere_in_tube_speed(drho, a, 0.5 * params_.box_width, mu, phases_.gravity);
+      return mixture::cylinder_between_walls_speed(drho, a, wall, mu, phases_.gravity);
+    return mixture::sphere_in_tube_speed(drho, a, wall, mu, phases_.gravity);
   }
 
   /// Mean downward speed over the last half (in time) of the path before the aggregate comes
