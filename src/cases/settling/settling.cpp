@@ -17,8 +17,9 @@ namespace {
 /// floor to `height` and its walls (`layers` deep, behind the lattice circle and the floor) up
 /// to `layers` spacings above it. A wall point's layer is how many whole spacings it lies behind
 /// the circle or the floor, whichever is more (as the box's corners); only layer 0 solves the
-/// pressure equation.
-CaseParticles<3> build_tube(double radius, double height, double spacing, int layers) {
+/// pressure equation. The domain reaches `headroom` above the particles (as the box's).
+CaseParticles<3> build_tube(double radius, double height, double spacing, int layers,
+                            double headroom) {
   CaseParticles<3> out;
   const long rows = std::lround(height / spacing);
   const Vec<3> axis(radius, radius, 0.0);
@@ -41,6 +42,7 @@ CaseParticles<3> build_tube(double radius, double height, double spacing, int la
   });
   link_dummy_walls(out.particles, spacing, layers);
   out.domain = bounding_box(out.particles, 2.0 * spacing);
+  out.domain.hi[2] += headroom;
   return out;
 }
 
@@ -57,15 +59,11 @@ CaseParticles<D> build_settling(const SettlingParams& p, double aggregate_densit
   block[D - 1] = p.box_height;
   Vec<D> tank = block;
   tank[D - 1] += layers * spacing;  // the walls rise `layers` spacings above the mortar
-  CaseParticles<D> out;
-  if constexpr (D == 3) {
-    if (p.tube) {
-      out = build_tube(0.5 * p.box_width, p.box_height, spacing, layers);
-      out.domain.hi[D - 1] += p.box_height;
-    }
-  }
-  if (out.particles.size() == 0)
-    out = build_block_in_open_tank<D>(block, tank, spacing, layers, p.box_height);
+  CaseParticles<D> out = [&] {
+    if constexpr (D == 3)
+      if (p.tube) return build_tube(0.5 * p.box_width, p.box_height, spacing, layers, p.box_height);
+    return build_block_in_open_tank<D>(block, tank, spacing, layers, p.box_height);
+  }();
   Vec<D> centre = Vec<D>::Constant(0.5 * p.box_width);
   centre[D - 1] = p.release_height;
   auto& particles = out.particles;
