@@ -68,6 +68,7 @@ def main():
             row += [int(s["steady"]), s["wall_time_s"]]
             rows.append(row)
     csv = os.path.join(a.out, "pq.csv")
+    rows.sort(key=lambda r: (r[1], r[0]))  # by model, then flow rate: each plotted line unbroken
     with open(csv, "w") as f:
         f.write(",".join(header) + "\n")
         for r in rows:
@@ -90,7 +91,7 @@ def plot_pq(out, csv, phases):
     script = """if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 800,560 } else { set terminal png size 800,560 }
 set output '%s'
 set datafile separator ','
-set key top left
+set key bottom right
 set xlabel 'flow rate Q (cm^3/s)'
 set ylabel 'piston pressure (kPa)'
 set grid
