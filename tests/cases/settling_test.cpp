@@ -105,7 +105,8 @@ TEST(SettlingGeometry, TheTubeIsTheLatticeCircleWithItsWallsAndFloor) {
     } else {
       EXPECT_TRUE(r >= radius || x[2] < 0.0);
       if (particles.wall_layer[i] == 0) {
-        const bool side = r >= radius && r<radius + l0, floor = x[2]> - l0;
+        const bool side = (r >= radius) && (r < radius + l0);
+        const bool floor = x[2] > -l0;
         EXPECT_TRUE(side || floor) << r << " " << x[2];
       }
       EXPECT_LT(particles.wall_layer[i], 3);
