@@ -6,7 +6,8 @@ theory of the simulated geometry and the thesis's relation (5.10)).
   tools/pipe_pq_sweep.py cases/thesis/pipe_no1.toml --out runs/pq_no1 \
       --flow-rates 500 1000 1500 2000 2500 [--dpmp] [--set run.spacing=0.005 ...] [--threads 2]
 
-Flow rates in cm3/s. Every run keeps its own directory DIR/q<flow rate>/. With --dpmp the
+Flow rates in cm3/s. Every run keeps its own directory DIR/q<flow rate>/. A run that fails is
+left out of the table and named at the end (exit status 1); the others are kept. With --dpmp the
 two-phase case beside the single-phase one (CASE_dpmp.toml: the same concrete as mortar plus
 coarse-aggregate clusters, docs/pipe.md) runs at every flow rate too, in DIR/q<flow rate>_dpmp/,
 and the table and the plot hold both (column `phases`: 1 or 2)."""
@@ -34,7 +35,9 @@ def run_one(a, case, q, run_dir):
         cmd += ["--threads", str(a.threads)]
     print("running", " ".join(cmd), flush=True)
     if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
-        sys.exit("freshflow failed for Q = %g cm3/s (see %s/log.txt)" % (q, run_dir))
+        print("freshflow failed for Q = %g cm3/s (see %s/log.txt); the sweep goes on" % (q, run_dir),
+              file=sys.stderr, flush=True)
+        return None
     return json.load(open(os.path.join(run_dir, "summary.json")))
 
 
@@ -56,10 +59,13 @@ def main():
     for name, thesis in COLUMNS:
         header += [name, "theory_" + name] + (["thesis_" + name] if thesis else [])
     header += ["steady", "wall_time_s"]
-    rows = []
+    rows, failed = [], []
     for q in a.flow_rates:
         for phases, case, suffix in models:
             s = run_one(a, case, q, os.path.join(a.out, "q%g%s" % (q, suffix)))
+            if s is None:
+                failed.append("%g cm3/s (%s)" % (q, os.path.basename(case)))
+                continue
             row = [q, phases]
             for name, thesis in COLUMNS:
                 row += [s[name], s["theory"][name]]
@@ -75,6 +81,8 @@ def main():
             f.write(",".join("%.9g" % v for v in r) + "\n")
     print("wrote", csv)
     plot_pq(a.out, csv, [m[0] for m in models])
+    if failed:
+        sys.exit("these runs failed and are not in the table: " + ", ".join(failed))
 
 
 def plot_pq(out, csv, phases):
