@@ -3,6 +3,7 @@
 // (i + 1/2 - n/2) l0 per horizontal axis about the tube's axis, n = round(2 R / l0) cells
 // across, so the lattice is symmetric about the axis and a 2D channel holds n whole cells.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
