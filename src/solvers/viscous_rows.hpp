@@ -60,6 +60,13 @@ struct ScalarViscousRow {
     diagonal += a;
     known += a * velocity;
   }
+  /// Multiplies the whole row, both sides, by c (viscous_pair.hpp's row scale).
+  void scale(double c) {
+    if (c == 1.0) return;
+    for (auto& entry : entries) entry.second *= c;
+    diagonal *= c;
+    known *= c;
+  }
   /// Puts the diagonal in column `unknown` (the row's own) and the right side in rhs row k.
   void finish(int unknown, linalg::ColumnBlock& rhs) const {
     entries.emplace_back(unknown, diagonal);

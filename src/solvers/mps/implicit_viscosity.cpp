@@ -36,6 +36,7 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
   // neighbour: the rows' entries are merged by column (viscous_rows.hpp).
   rhs_.resize(static_cast<Eigen::Index>(rows), D);
   const WallGhosts<D>* ghosts = problem.ghosts;
+  const double reference = viscous_reference_density(problem, unknowns_.particle_of);
   const auto build = [&](std::size_t k, std::span<RowEntries> block) {
     const std::size_t i = unknowns_.particle_of[k];
     ScalarViscousRow<D> row{block[0], 1.0, velocity[i]};
@@ -57,6 +58,7 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
       row.diagonal += (*problem.drag)[i];
       row.known += (*problem.drag_rhs)[i];
     }
+    row.scale(viscous_row_scale(problem, i, reference));
     row.finish(static_cast<int>(k), rhs_);
   };
   const auto bound = [&](std::size_t k) {

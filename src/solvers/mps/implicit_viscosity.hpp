@@ -1,10 +1,11 @@
 #pragma once
 // Implicit viscosity of I-MPS, thesis (3.8) with the Laplacian of (3.7) and the pair
-// coefficients of (4.3)/(4.7) (harmonic mean of the pair's viscosities, arithmetic mean of their
-// densities):
+// coefficients of (4.3)/(4.5)/(4.7) (harmonic mean of the pair's viscosities, over the
+// particle's own density: viscous_pair.hpp):
 //
-//   u**_i - dt C sum_j [2 mu_i mu_j/(mu_i + mu_j)] [2/(rho_i + rho_j)] re_L/r_ij^3 (u**_j - u**_i)
-//       = u*_i
+//   u**_i - dt C sum_j [2 mu_i mu_j/(mu_i + mu_j)] / rho_i re_L/r_ij^3 (u**_j - u**_i) = u*_i
+//
+// each row times rho_i / rho_ref, which keeps the matrix symmetric where densities differ.
 //
 // with C the lattice-normalised Laplacian coefficient (mps_operators.hpp). Unknowns are the
 // fluid particles' velocities; wall and dummy particles carry their prescribed (no-slip) wall

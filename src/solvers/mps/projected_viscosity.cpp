@@ -49,6 +49,7 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
 
   rhs_.resize(static_cast<Eigen::Index>(rows));
   const WallGhosts<D>* ghosts = problem.ghosts;
+  const double reference = viscous_reference_density(problem, unknowns_.particle_of);
   const auto build = [&](std::size_t k, std::span<RowEntries> block_rows) {
     const std::size_t i = unknowns_.particle_of[k];
     Eigen::Matrix<double, D, D> diagonal = Eigen::Matrix<double, D, D>::Identity();
@@ -77,6 +78,13 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
     if (problem.drag) {
       diagonal += (*problem.drag)[i] * Eigen::Matrix<double, D, D>::Identity();
       known += (*problem.drag_rhs)[i];
+    }
+    const double scale = viscous_row_scale(problem, i, reference);  // symmetric again
+    if (scale != 1.0) {
+      for (auto& entries : block_rows)
+        for (auto& entry : entries) entry.second *= scale;
+      diagonal *= scale;
+      known *= scale;
     }
     const int column = static_cast<int>(D * k);
     for (int c = 0; c < D; ++c) {

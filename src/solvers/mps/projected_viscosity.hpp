@@ -4,7 +4,7 @@
 //
 //   u**_i - dt C_V sum_j m_ij w_V(r_ij) e_ij e_ij^T (u**_j - u**_i) = u*_i
 //
-// with m_ij the pair's viscosity over density of (4.3)/(4.7) (viscous_pair.hpp), w_V the
+// with m_ij the pair's viscosity over i's density (viscous_pair.hpp; rows scaled as there), w_V the
 // projected weight (mps_kernel.hpp) on the viscous radius re_L, C_V its lattice coefficient
 // (mps_operators.hpp). With isotropic fourth moments of the kernel the sum is, in the continuum
 // limit, (1/rho) [div(2 mu D) + mu grad(div u) + grad mu (div u)]: for a divergence-free u the

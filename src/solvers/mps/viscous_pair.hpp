@@ -1,14 +1,24 @@
 #pragma once
 // What the implicit viscous operators (implicit_viscosity.hpp, projected_viscosity.hpp) share:
-// the walls' reactions, and the pair viscosity of thesis
-// (4.3)/(4.7), the harmonic mean of the pair's viscosities over the arithmetic mean of their
-// densities,
+// the walls' reactions, the rows' scale, and the pair mobility of thesis (4.3)/(4.5)/(4.7), the
+// harmonic mean of the pair's viscosities over the particle's own density,
 //
-//   m_ij = [2 mu_i mu_j/(mu_i + mu_j)] [2/(rho_i + rho_j)]
+//   m_ij = [2 mu_i mu_j/(mu_i + mu_j)] / rho_i
+//
+// The pair's viscous force, mu_ij (u_j - u_i) times the kernel's weight, acts on i and on j
+// equal and opposite, so each particle's acceleration is that force over its own mass: (1/rho)
+// div(tau) of the continuum, and the two phases exchange momentum without making any. The
+// thesis's (4.7) divides by the pair's mean density (rho_i + rho_j)/2 instead, which gives the
+// two particles equal and opposite accelerations: where the densities differ (an aggregate
+// member, 2630 kg/m3, beside mortar, 2199) the member gains 2 rho_i/(rho_i + rho_j) = 1.09
+// times the pair's force and the mortar loses 0.91 times it, a net force on the mixture
+// wherever the two phases pass stress to each other (docs/dpmp.md, "The interactions"). With one
+// density the two forms are the same number.
 //
 // A fluid-wall pair takes the fluid particle's viscosity; a wall outside the coupling (a
 // slipping wall, wall_friction.hpp) gives 0.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -23,8 +33,24 @@ double viscous_pair_mobility(const ViscosityProblem<D>& problem, std::size_t i, 
   const auto& mu = problem.viscosity;
   const double pair_mu =
       !j_is_fluid ? mu[i] : (mu[i] + mu[j] > 0.0 ? 2.0 * mu[i] * mu[j] / (mu[i] + mu[j]) : 0.0);
-  const auto& rho = problem.density;
-  return pair_mu * 2.0 / (rho[i] + rho[j]);
+  return pair_mu / problem.density[i];
+}
+
+/// The smallest density of the fluid unknowns: the reference of viscous_row_scale.
+template <int D>
+double viscous_reference_density(const ViscosityProblem<D>& problem,
+                                 const std::vector<std::size_t>& fluid) {
+  double lowest = fluid.empty() ? 1.0 : problem.density[fluid.front()];
+  for (auto i : fluid) lowest = std::min(lowest, problem.density[i]);
+  return lowest;
+}
+
+/// Row i of the viscous system times rho_i / rho_ref: with the mobilities over each particle's
+/// own density the row's couplings are then mu_ij / rho_ref, the same in row i and row j, and the
+/// matrix is symmetric again (for one density the scale is 1 exactly).
+template <int D>
+double viscous_row_scale(const ViscosityProblem<D>& problem, std::size_t i, double reference) {
+  return problem.density[i] / reference;
 }
 
 /// Viscous reactions of the walls with motion index m (particles.wall_motion == m) on the solved
