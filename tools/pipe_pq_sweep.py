@@ -10,7 +10,8 @@ Flow rates in cm3/s. Every run keeps its own directory DIR/q<flow rate>/. A run 
 left out of the table and named at the end (exit status 1); the others are kept. With --dpmp the
 two-phase case beside the single-phase one (CASE_dpmp.toml: the same concrete as mortar plus
 coarse-aggregate clusters, docs/pipe.md) runs at every flow rate too, in DIR/q<flow rate>_dpmp/,
-and the table and the plot hold both (column `phases`: 1 or 2)."""
+and the table and the plot hold both (column `phases`: 1 or 2). With --keep a run directory that
+already holds a summary.json is read instead of run again."""
 import argparse, json, os, subprocess, sys
 
 COLUMNS = [("piston_pressure_pa", True), ("friction_pressure_pa", True),
@@ -27,6 +28,10 @@ def two_phase_case(case):
 
 
 def run_one(a, case, q, run_dir):
+    summary = os.path.join(run_dir, "summary.json")
+    if a.keep and os.path.exists(summary):
+        print("keeping", run_dir, flush=True)
+        return json.load(open(summary))
     cmd = [a.freshflow, "run", case, "--out", run_dir, "--overwrite",
            "--set", "pipe.flow_rate=%.9g" % (q * 1e-6)]
     for s in a.set:
@@ -50,6 +55,10 @@ def main():
                     help="also run the two-phase case CASE_dpmp.toml at every flow rate")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--keep", action="store_true",
+                    help="read a run directory that already holds a summary.json instead of "
+                         "running it again (a sweep stopped or extended goes on; the kept runs' "
+                         "settings are their own case.toml's)")
     ap.add_argument("--freshflow", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                         "freshflow"))
     a = ap.parse_args()
