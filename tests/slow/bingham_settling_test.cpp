@@ -3,7 +3,8 @@
 // The static criterion of a rough cylinder, Y_c = tau_y / (drho g D) = pi / (4 N), N = 4 sqrt(2)
 // + 2 pi (Randolph & Houlsby 1984): at three times Y_c the aggregate must stay (below 1 % of the
 // Newtonian theory with the plastic viscosity), at a third of it sink at more than 20 times that.
-// Measured with the defaults (docs/dpmp.md, "In a Bingham mortar"): 0.76 % and 24.6 %.
+// Measured with the defaults and the case's rigid stone (docs/dpmp.md, "In a Bingham mortar"):
+// 0.68 % and 22.2 %.
 
 #include <gtest/gtest.h>
 

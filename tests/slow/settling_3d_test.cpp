@@ -1,10 +1,9 @@
 // One rigid aggregate settling on the axis of a vertical tube of Newtonian mortar
-// (cases/verification/settling.toml in 3D, `settling.container = "tube"`; slow label: about
-// 4 minutes on one thread). The theory is Haberman & Sayre's wall-corrected Stokes drag for the
+// (cases/verification/settling.toml in 3D, `settling.container = "tube"`; slow label). The theory is Haberman & Sayre's wall-corrected Stokes drag for the
 // tube's lattice radius, exact for this geometry up to the floor 2.5 diameters below and the
-// free surface 2 above, which would slow a real sphere by a few per cent. The criterion:
-// within 15 % at a resolution of 6 spacings or more across the aggregate. Measured (docs/dpmp.md,
-// "In 3D"): 6.0 spacings across, 3.33 mm, the speed is within a few per cent of the theory.
+// free surface 2 above, which would slow a real sphere by a few per cent. Criterion: within 15 %
+// at 8 spacings across the aggregate (2.5 mm: 8.1). Measured (docs/dpmp.md, "In 3D"): 117 % at
+// 6.0 spacings across, 101 % at 8.1; about 7 minutes on one thread.
 
 #include <gtest/gtest.h>
 
@@ -18,7 +17,7 @@ TEST(Settling3dSlow, ARigidStoneInATubeSettlesAtTheWallCorrectedStokesSpeed) {
   const auto result = testing::run_freshflow(
       "run " + testing::source_path("cases/verification/settling.toml") + " --out " +
           (scratch / "run").string() +
-          " --threads 1 --set run.dimension=3 --set run.spacing=0.003333333333"
+          " --threads 1 --set run.dimension=3 --set run.spacing=0.0025"
           " --set settling.container=tube --set settling.box_width=0.05"
           " --set settling.box_height=0.09 --set settling.release_height=0.05"
           " --set run.end_time=1.0",
