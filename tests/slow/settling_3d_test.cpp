@@ -1,9 +1,10 @@
 // One rigid aggregate settling on the axis of a vertical tube of Newtonian mortar
-// (cases/verification/settling.toml in 3D, `settling.container = "tube"`; slow label). The theory is Haberman & Sayre's wall-corrected Stokes drag for the
+// (cases/verification/settling.toml in 3D, `settling.container = "tube"`; slow label, about
+// 7 minutes on one thread). The theory is Haberman & Sayre's wall-corrected Stokes drag for the
 // tube's lattice radius, exact for this geometry up to the floor 2.5 diameters below and the
 // free surface 2 above, which would slow a real sphere by a few per cent. Criterion: within 15 %
 // at 8 spacings across the aggregate (2.5 mm: 8.1). Measured (docs/dpmp.md, "In 3D"): 117 % at
-// 6.0 spacings across, 101 % at 8.1; about 7 minutes on one thread.
+// 6.0 spacings across, 101 % at 8.1.
 
 #include <gtest/gtest.h>
 
