@@ -1,10 +1,12 @@
 // One rigid aggregate settling on the axis of a vertical tube of Newtonian mortar
 // (cases/verification/settling.toml in 3D, `settling.container = "tube"`; slow label, about
-// 7 minutes on one thread). The theory is Haberman & Sayre's wall-corrected Stokes drag for the
-// tube's lattice radius, exact for this geometry up to the floor 2.5 diameters below and the
-// free surface 2 above, which would slow a real sphere by a few per cent. Criterion: within 15 %
-// at 8 spacings across the aggregate (2.5 mm: 8.1). Measured (docs/dpmp.md, "In 3D"): 117 % at
-// 6.0 spacings across, 101 % at 8.1.
+// 7 minutes on one thread), over its first second. The theory is Haberman & Sayre's
+// wall-corrected Stokes drag for the tube's lattice radius. What this holds is the coupling of a
+// rigid stone's surface to the mortar: with the mortar's own viscosity in the stone its surface
+// carries half a rigid surface's stress and the first second's speed is 133 % of the theory;
+// with the case's stone, 101 % at 8.1 spacings across (docs/dpmp.md, "In 3D"). It is not the
+// issue's settling criterion: the model's speed falls after its first second (77 % of the
+// theory over 1.5-3 s at 6 spacings across), where a sphere's would be steady.
 
 #include <gtest/gtest.h>
 
@@ -13,7 +15,7 @@
 namespace freshflow {
 namespace {
 
-TEST(Settling3dSlow, ARigidStoneInATubeSettlesAtTheWallCorrectedStokesSpeed) {
+TEST(Settling3dSlow, ARigidStoneInATubeStartsAtTheWallCorrectedStokesSpeed) {
   testing::ScratchDir scratch("settling_3d_tube");
   const auto result = testing::run_freshflow(
       "run " + testing::source_path("cases/verification/settling.toml") + " --out " +
