@@ -44,6 +44,11 @@ struct FluidUnknowns {
 
 using linalg::RowEntries;
 
+/// Multiplies a row's assembled entries by c (viscous_pair.hpp's row scale).
+inline void scale_entries(RowEntries& entries, double c) {
+  for (auto& entry : entries) entry.second *= c;
+}
+
 /// One scalar row under assembly: c_i + sum_j a_ij on the diagonal, -a_ij on a fluid
 /// neighbour's column, a_ij u_j of a known neighbour on the right side.
 template <int D>
@@ -63,7 +68,7 @@ struct ScalarViscousRow {
   /// Multiplies the whole row, both sides, by c (viscous_pair.hpp's row scale).
   void scale(double c) {
     if (c == 1.0) return;
-    for (auto& entry : entries) entry.second *= c;
+    scale_entries(entries, c);
     diagonal *= c;
     known *= c;
   }

@@ -81,8 +81,7 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
     }
     const double scale = viscous_row_scale(problem, i, reference);  // symmetric again
     if (scale != 1.0) {
-      for (auto& entries : block_rows)
-        for (auto& entry : entries) entry.second *= scale;
+      for (auto& entries : block_rows) scale_entries(entries, scale);
       diagonal *= scale;
       known *= scale;
     }
