@@ -89,6 +89,9 @@ class NeighborSearch {
   }
   double near_radius() const { return near_radius_ > 0.0 ? near_radius_ : radius_; }
   std::size_t pair_count() const { return wide_.size(); }
+  /// The particles in the order the lists read them (by cell, the cells row by row): a list's
+  /// entries appear in this order, so unknowns numbered in it give rows with rising columns.
+  const std::vector<std::int32_t>& particles_in_cell_order() const { return cell_particles_; }
 
   /// The cell of a position, as one linear index; used to sort particles for memory locality.
   std::size_t cell_of(const Vec<D>& x) const;

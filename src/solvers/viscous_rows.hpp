@@ -19,28 +19,20 @@
 #include "core/particles.hpp"
 #include "linalg/row_entries.hpp"
 #include "linalg/stacked_solver.hpp"
+#include "solvers/unknown_numbering.hpp"
 
 namespace freshflow {
 
-/// The fluid particles numbered in order: unknown_of[i] is particle i's unknown (-1 for all
-/// others), particle_of[k] the particle of unknown k.
-struct FluidUnknowns {
-  std::vector<int> unknown_of;
-  std::vector<std::size_t> particle_of;
-
-  template <int D>
-  void number(const Particles<D>& particles) {
-    unknown_of.assign(particles.size(), -1);
-    particle_of.clear();
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      if (particles.type[i] == ParticleType::Fluid) {
-        unknown_of[i] = static_cast<int>(particle_of.size());
-        particle_of.push_back(i);
-      }
-  }
-  std::size_t size() const { return particle_of.size(); }
-  bool is_unknown(std::size_t j) const { return unknown_of[j] >= 0; }
-};
+/// Numbers the fluid particles, the viscous steps' unknowns, in `search`'s cell order
+/// (unknown_numbering.hpp).
+template <int D>
+void number_fluid_unknowns(UnknownNumbering& unknowns, const Particles<D>& particles,
+                           const NeighborSearch<D>& search,
+                           const linalg::SparseSolverParams& params, linalg::SparseSolver& solver) {
+  unknowns.update(
+      search, particles.size(),
+      [&](std::size_t i) { return particles.type[i] == ParticleType::Fluid; }, params, solver);
+}
 
 using linalg::RowEntries;
 
@@ -86,7 +78,7 @@ template <int D>
 linalg::SolveReport solve_viscous_components(const linalg::SparseMatrix& matrix,
                                              const linalg::ColumnBlock& rhs,
                                              linalg::ColumnBlock& solution,
-                                             const FluidUnknowns& unknowns,
+                                             const UnknownNumbering& unknowns,
                                              const linalg::SparseSolverParams& params,
                                              linalg::SparseSolver& solver,
                                              std::vector<Vec<D>>& velocity) {

@@ -28,7 +28,7 @@ linalg::SolveReport ImplicitViscosity<D>::solve(const ViscosityProblem<D>& probl
                                                 const linalg::SparseSolverParams& params,
                                                 const Particles<D>& particles,
                                                 std::vector<Vec<D>>& velocity) {
-  unknowns_.number(particles);
+  number_fluid_unknowns(unknowns_, particles, problem.neighbors, params, solver_);
   const auto& unknown_of = unknowns_.unknown_of;
   const std::size_t rows = unknowns_.size();
 

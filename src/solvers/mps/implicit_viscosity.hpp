@@ -40,10 +40,13 @@ class ImplicitViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& velocity,
                                               const std::vector<Vec<D>>& centres) const override;
 
-  void forget_kept_setups() override { solver_.forget_kept_setups(); }
+  void forget_kept_setups() override {
+    solver_.forget_kept_setups();
+    unknowns_.forget();
+  }
 
  private:
-  FluidUnknowns unknowns_;
+  UnknownNumbering unknowns_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_;       ///< one column per component
   linalg::ColumnBlock solution_;  ///< the stacked solve's unknowns

@@ -40,17 +40,11 @@ double PressurePoisson<D>::density_error(const Particles<D>& particles,
 template <int D>
 void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOperators<D>& ops,
                                   const Particles<D>& particles) {
-  const std::size_t n = particles.size();
-  unknown_of_.assign(n, -1);
-  particle_of_.clear();
+  const auto& unknown_of = numbering_.unknown_of;
+  const auto& particle_of = numbering_.particle_of;
+  const std::size_t rows = particle_of.size();
   unknowns_ = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (has_row(particles, i)) {
-      unknown_of_[i] = static_cast<int>(particle_of_.size());
-      particle_of_.push_back(i);
-      unknowns_ += !particles.free_surface[i];
-    }
-  const std::size_t rows = particle_of_.size();
+  for (auto i : particle_of) unknowns_ += !particles.free_surface[i];
 
   rhs_.resize(static_cast<Eigen::Index>(rows));
   const double c = ops.pressure_laplacian_coefficient();
@@ -58,11 +52,11 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
   const auto& x = problem.position;
   // A row has at most its neighbours and its diagonal; dummies sharing a source are merged.
   const auto bound = [&](std::size_t k) {
-    return problem.neighbors.neighbors(particle_of_[k]).size() + 1;
+    return problem.neighbors.neighbors(particle_of[k]).size() + 1;
   };
   const auto fill = [&](std::size_t k, std::span<linalg::RowEntries> row) {
     auto& entries = row[0];
-    const std::size_t i = particle_of_[k];
+    const std::size_t i = particle_of[k];
     double diagonal = 0.0;
     double known = 0.0;  // dummy offsets, moved to the right side
     const bool surface = particles.free_surface[i];
@@ -74,8 +68,8 @@ void PressurePoisson<D>::assemble(const PressureProblem<D>& problem, const MpsOp
       const double a = c * w * 2.0 / (problem.density[i] + problem.density[j]);
       diagonal += a;
       known += a * problem.pressure_offset[j];
-      if (!surface && unknown_of_[s] >= 0 && !particles.free_surface[s])
-        entries.emplace_back(unknown_of_[s], -a);
+      if (!surface && unknown_of[s] >= 0 && !particles.free_surface[s])
+        entries.emplace_back(unknown_of[s], -a);
     }
     if (surface) {  // P = 0: its own row, scaled like the others
       entries.emplace_back(static_cast<int>(k), diagonal > 0.0 ? diagonal : 1.0);
@@ -101,25 +95,30 @@ linalg::SolveReport PressurePoisson<D>::solve(const PressureProblem<D>& problem,
                                               const MpsOperators<D>& ops,
                                               const linalg::SparseSolverParams& params,
                                               Particles<D>& particles) {
+  numbering_.update(
+      problem.neighbors, particles.size(), [&](std::size_t i) { return has_row(particles, i); },
+      params, solver_);
   assemble(problem, ops, particles);
-  const std::size_t rows = particle_of_.size();
+  const auto& unknown_of = numbering_.unknown_of;
+  const auto& particle_of = numbering_.particle_of;
+  const std::size_t rows = particle_of.size();
   linalg::Vector p(static_cast<Eigen::Index>(rows));
   for (std::size_t k = 0; k < rows; ++k) {
-    const std::size_t i = particle_of_[k];
+    const std::size_t i = particle_of[k];
     p[static_cast<Eigen::Index>(k)] = particles.free_surface[i] ? 0.0 : particles.pressure[i];
   }
   if (problem.closed_domain && unknowns_ > 0) {  // the mean over the unknowns' rows
     double mean = 0.0;
     for (std::size_t k = 0; k < rows; ++k)
-      if (!particles.free_surface[particle_of_[k]]) mean += rhs_[static_cast<Eigen::Index>(k)];
+      if (!particles.free_surface[particle_of[k]]) mean += rhs_[static_cast<Eigen::Index>(k)];
     mean /= static_cast<double>(unknowns_);
     for (std::size_t k = 0; k < rows; ++k)
-      if (!particles.free_surface[particle_of_[k]]) rhs_[static_cast<Eigen::Index>(k)] -= mean;
+      if (!particles.free_surface[particle_of[k]]) rhs_[static_cast<Eigen::Index>(k)] -= mean;
   }
   const auto report = solver_.solve(matrix_, rhs_, p, params);
 
   for_each_index(particles.size(), [&](std::size_t i) {
-    if (is_unknown(particles, i)) particles.pressure[i] = p[unknown_of_[i]];
+    if (is_unknown(particles, i)) particles.pressure[i] = p[unknown_of[i]];
   });
   for_each_index(particles.size(), [&](std::size_t i) {
     const auto s = static_cast<std::size_t>(particles.pressure_source[i]);

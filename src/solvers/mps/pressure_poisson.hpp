@@ -30,6 +30,7 @@
 #include "core/particles.hpp"
 #include "linalg/sparse_solver.hpp"
 #include "solvers/mps/mps_operators.hpp"
+#include "solvers/unknown_numbering.hpp"
 
 namespace freshflow {
 
@@ -85,16 +86,18 @@ class PressurePoisson {
 
   std::size_t unknowns() const { return unknowns_; }
   /// Drops the solver's kept multigrid hierarchy or two-level coarse space (a checkpoint).
-  void forget_kept_setups() { solver_.forget_kept_setups(); }
+  void forget_kept_setups() {
+    solver_.forget_kept_setups();
+    numbering_.forget();
+  }
   std::size_t nonzeros() const { return static_cast<std::size_t>(matrix_.nonZeros()); }
 
  private:
   void assemble(const PressureProblem<D>& problem, const MpsOperators<D>& ops,
                 const Particles<D>& particles);
 
-  std::vector<int> unknown_of_;           // particle -> row, -1 for none
-  std::size_t unknowns_ = 0;              // rows that are not free-surface rows
-  std::vector<std::size_t> particle_of_;  // row -> particle
+  UnknownNumbering numbering_;  // particle <-> row, in the search's cell order
+  std::size_t unknowns_ = 0;    // rows that are not free-surface rows
   linalg::SparseMatrix matrix_;
   linalg::Vector rhs_;
   linalg::SparseSolver solver_;

@@ -42,7 +42,7 @@ linalg::SolveReport ProjectedViscosity<D>::solve(const ViscosityProblem<D>& prob
                                                  const linalg::SparseSolverParams& params,
                                                  const Particles<D>& particles,
                                                  std::vector<Vec<D>>& velocity) {
-  unknowns_.number(particles);
+  number_fluid_unknowns(unknowns_, particles, problem.neighbors, params, solver_);
   const auto& unknown_of = unknowns_.unknown_of;
   const std::size_t blocks = unknowns_.size();
   const std::size_t rows = D * blocks;

@@ -48,10 +48,13 @@ class ProjectedViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& velocity,
                                               const std::vector<Vec<D>>& centres) const override;
 
-  void forget_kept_setups() override { solver_.forget_kept_setups(); }
+  void forget_kept_setups() override {
+    solver_.forget_kept_setups();
+    unknowns_.forget();
+  }
 
  private:
-  FluidUnknowns unknowns_;
+  UnknownNumbering unknowns_;
   linalg::SparseMatrix matrix_;
   linalg::Vector rhs_;
   linalg::Vector solution_;

@@ -10,7 +10,10 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(
     const Particles<D>& p, const NeighborSearch<D>& neighbors, const CubicSpline<D>& kernel,
     const SphViscousInputs& in, double dt, const linalg::SparseSolverParams& params,
     const std::vector<Vec<D>>& wall_velocity, std::vector<Vec<D>>& velocity) {
-  unknowns_.number(p);
+  auto cg = params;
+  cg.method = linalg::KrylovMethod::ConjugateGradient;
+  cg.warm_start = true;  // from u*
+  number_fluid_unknowns(unknowns_, p, neighbors, cg, solver_);
   const std::size_t rows = unknowns_.size();
   rhs_.resize(static_cast<Eigen::Index>(rows), D);
   const auto build = [&](std::size_t k, std::span<RowEntries> block) {
@@ -40,9 +43,6 @@ linalg::SolveReport SphImplicitViscosity<D>::solve(
     return neighbors.neighbors(unknowns_.particle_of[k]).size() + 1;
   };
   linalg::assemble_rows(rows, 1, bound, build, matrix_);
-  auto cg = params;
-  cg.method = linalg::KrylovMethod::ConjugateGradient;
-  cg.warm_start = true;  // from u*
   return solve_viscous_components<D>(matrix_, rhs_, solution_, unknowns_, cg, solver_, velocity);
 }
 

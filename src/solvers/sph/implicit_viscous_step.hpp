@@ -47,10 +47,13 @@ class SphImplicitViscosity {
                             const std::vector<Vec<D>>& wall_velocity,
                             std::vector<Vec<D>>& velocity);
   /// Drops the solver's kept multigrid hierarchy or two-level coarse space (a checkpoint).
-  void forget_kept_setups() { solver_.forget_kept_setups(); }
+  void forget_kept_setups() {
+    solver_.forget_kept_setups();
+    unknowns_.forget();
+  }
 
  private:
-  FluidUnknowns unknowns_;
+  UnknownNumbering unknowns_;
   linalg::SparseMatrix matrix_;
   linalg::ColumnBlock rhs_, solution_;
   linalg::SparseSolver solver_;  ///< keeps a two-level setup between steps
