@@ -18,16 +18,20 @@
 namespace freshflow::linalg {
 
 /// Sorts the `count` entries at `first` by column and adds up repeated columns in place;
-/// returns how many entries remain. A row comes nearly sorted (the neighbour lists follow the
-/// cells, and the particles start in cell order), but for a few entries (a dummy wall's pressure
-/// source, a ghost's stencil): one pass keeps the entries that continue the sorted run, the
-/// others alone are sorted and merged back, n + k log k for k such entries.
+/// returns how many entries remain. A row comes sorted (its unknowns numbered in the order the
+/// neighbour lists read them, solvers/unknown_numbering.hpp), but for a few entries (a dummy
+/// wall's pressure source, a ghost's stencil): a row that rises is left as it is; otherwise one
+/// pass keeps the entries that continue the sorted run, the others alone are sorted and merged
+/// back, n + k log k for k such entries.
 inline std::size_t merge_row_entries(std::pair<int, double>* first, std::size_t count) {
   const auto by_column = [](const auto& l, const auto& r) { return l.first < r.first; };
+  std::size_t rising = 1;  // most rows (unknowns in cell order) rise already, without repeats
+  while (rising < count && first[rising - 1].first < first[rising].first) ++rising;
+  if (rising >= count) return count;
   thread_local std::vector<std::pair<int, double>> outliers;
   outliers.clear();
-  std::size_t kept = 0;
-  for (std::size_t e = 0; e < count; ++e) {
+  std::size_t kept = rising;
+  for (std::size_t e = rising; e < count; ++e) {
     if (kept == 0 || first[e].first >= first[kept - 1].first)
       first[kept++] = first[e];
     else

@@ -38,6 +38,14 @@ struct KeptTwoLevel {
 
   /// Drops the kept setup: the next run sets one up.
   void forget() { ready = false; }
+  /// Renumbers the kept setup's rows (SparseSolver::renumber_rows).
+  void renumber(const std::vector<std::size_t>& old_row_of_new) {
+    if (!ready) return;
+    if (preconditioner.rows() == old_row_of_new.size())
+      preconditioner.renumber(old_row_of_new);
+    else
+      forget();
+  }
 
  private:
   bool set_up(const SparseMatrix& a) {
@@ -165,6 +173,11 @@ SolveReport SparseSolver::solve_stacked(const SparseMatrix& a, const ColumnBlock
 void SparseSolver::forget_kept_setups() {
   amg_->forget_setup();
   two_level_->forget();
+}
+
+void SparseSolver::renumber_rows(const std::vector<std::size_t>& old_row_of_new) {
+  amg_->forget_setup();
+  two_level_->renumber(old_row_of_new);
 }
 
 long SparseSolver::amg_setups() const {

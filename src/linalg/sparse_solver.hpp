@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace freshflow::linalg {
 
@@ -60,6 +61,9 @@ class SparseSolver {
   SolveReport solve_stacked(const SparseMatrix& a, const ColumnBlock& b, ColumnBlock& x,
                             const SparseSolverParams& params);
   long amg_setups() const;  ///< multigrid hierarchies built so far
+  /// The system's rows were renumbered (new row k was row old_row_of_new[k]): a kept two-level
+  /// coarse space follows them; a kept hierarchy cannot, and is dropped.
+  void renumber_rows(const std::vector<std::size_t>& old_row_of_new);
   /// Drops the kept hierarchy or coarse space: the next solve sets one up, as a solver made
   /// afresh (a resumed run's) does.
   void forget_kept_setups();

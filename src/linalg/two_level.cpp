@@ -63,6 +63,13 @@ constexpr int kFree = -1;
 
 }  // namespace
 
+void TwoLevelPreconditioner::renumber(const std::vector<std::size_t>& old_row_of_new) {
+  std::vector<int> renumbered(old_row_of_new.size());
+  for (std::size_t k = 0; k < old_row_of_new.size(); ++k)
+    renumbered[k] = aggregate_[old_row_of_new[k]];
+  aggregate_ = std::move(renumbered);
+}
+
 void TwoLevelPreconditioner::aggregate_rows(const SparseMatrix& a) {
   const auto rows = static_cast<std::size_t>(a.rows());
   aggregate_.assign(rows, kFree);

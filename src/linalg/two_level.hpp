@@ -67,6 +67,9 @@ class TwoLevelPreconditioner {
   /// Row k's aggregate (the row of e to add to its correction), -1 for a row in none.
   int aggregate(std::size_t k) const { return aggregate_[k]; }
   std::size_t rows() const { return aggregate_.size(); }
+  /// Follows a renumbering of the rows: new row k was row old_row_of_new[k]. Only the
+  /// aggregates name rows (A_c and its factors are the aggregates'), so the setup stays exact.
+  void renumber(const std::vector<std::size_t>& old_row_of_new);
   std::size_t coarse_rows() const { return coarse_rows_; }
   /// Whether the coarse matrix's factors are the supernodal ones (above).
   bool supernodal() const;

@@ -6,9 +6,9 @@
 // Numbered by particle index instead, a row of the pipe had half of its entries out of order
 // once the column had moved a few cells (docs/performance.md, "Unknowns in cell order").
 //
-// A preconditioner kept over solves (`amg_setup_interval`, sparse_solver.hpp) is built on the
-// numbering of its setup, so the numbering is kept as long as such a setup could be: it is
-// renewed every `amg_setup_interval` updates, and the solver is then told to set up afresh.
+// The numbering is renewed at every update, and a two-level coarse space kept over solves
+// (`amg_setup_interval`, sparse_solver.hpp) is renumbered with it; a kept multigrid hierarchy
+// cannot be, so with one the first numbering stays.
 
 #include <algorithm>
 #include <cstddef>
@@ -24,21 +24,17 @@ class UnknownNumbering {
   std::vector<int> unknown_of;           ///< particle -> unknown, -1 for none
   std::vector<std::size_t> particle_of;  ///< unknown -> particle
 
-  /// Numbers the particles i with has_row(i), of `particles`, in `search`'s cell order when
-  /// due: on the first update, when the particles or the rows are not those numbered, and after
-  /// `params.amg_setup_interval` updates where `params` keeps a setup (every update otherwise),
-  /// then forgetting `solver`'s kept setup. Returns whether it renumbered.
+  /// Numbers the particles i < `particles` with has_row(i) in `search`'s cell order, and tells
+  /// `solver` how its rows moved. Returns whether it renumbered.
   template <int D, class HasRow>
   bool update(const NeighborSearch<D>& search, std::size_t particles, HasRow&& has_row,
               const linalg::SparseSolverParams& params, linalg::SparseSolver& solver) {
-    const bool keeps = params.preconditioner == linalg::Preconditioner::Amg ||
-                       params.preconditioner == linalg::Preconditioner::TwoLevel;
-    const int interval = keeps ? std::max(1, params.amg_setup_interval) : 1;
-    if (age_ > 0 && age_ < interval && unknown_of.size() == particles &&
-        rows(particles, has_row) == particle_of.size()) {
-      ++age_;
-      return false;
-    }
+    const bool same_rows =
+        unknown_of.size() == particles && rows(particles, has_row) == particle_of.size();
+    const bool kept_hierarchy =
+        params.preconditioner == linalg::Preconditioner::Amg && params.amg_setup_interval > 1;
+    if (same_rows && kept_hierarchy) return false;
+    previous_.swap(unknown_of);
     unknown_of.assign(particles, -1);
     particle_of.clear();
     const auto& order = search.particles_in_cell_order();
@@ -49,14 +45,16 @@ class UnknownNumbering {
       unknown_of[i] = static_cast<int>(particle_of.size());
       particle_of.push_back(i);
     }
-    age_ = 1;
-    if (keeps) solver.forget_kept_setups();
+    if (same_rows) {
+      old_row_of_new_.resize(particle_of.size());
+      for (std::size_t k = 0; k < particle_of.size(); ++k)
+        old_row_of_new_[k] = static_cast<std::size_t>(previous_[particle_of[k]]);
+      solver.renumber_rows(old_row_of_new_);
+    }
     return true;
   }
   std::size_t size() const { return particle_of.size(); }
   bool is_unknown(std::size_t j) const { return unknown_of[j] >= 0; }
-  /// The next update renumbers (a resumed run's solver starts without a kept setup).
-  void forget() { age_ = 0; }
 
  private:
   template <class HasRow>
@@ -65,7 +63,8 @@ class UnknownNumbering {
     for (std::size_t i = 0; i < particles; ++i) count += has_row(i) ? 1 : 0;
     return count;
   }
-  int age_ = 0;  // updates served by the current numbering
+  std::vector<int> previous_;  // the last numbering's unknown_of
+  std::vector<std::size_t> old_row_of_new_;
 };
 
 }  // namespace freshflow

@@ -71,34 +71,61 @@ TYPED_TEST(UnknownNumberingTest, EveryNeighbourListRisesAsUnknowns) {
   EXPECT_GT(falling, x.size() / 2);
 }
 
-TYPED_TEST(UnknownNumberingTest, KeepsItsNumberingWhileAKeptSetupServes) {
+/// A two-level setup kept over solves follows the renumbering. The lattice moves as a whole by
+/// half a spacing: its cell order changes, its pairs do not, so the system is the first one
+/// renumbered, and the kept setup, renumbered with it, solves it in the first solve's
+/// iterations to the same solution.
+TYPED_TEST(UnknownNumberingTest, AKeptTwoLevelSetupFollowsTheNewNumbering) {
   constexpr int D = TypeParam::value;
   const double h = 0.01;
-  const auto x = shuffled_lattice<D>(h);
-  NeighborSearch<D> search(Box<D>{Vec<D>::Zero(), Vec<D>::Constant(0.3)}, 2.1 * h);
-  ASSERT_FALSE(search.build(x, std::vector<std::uint8_t>(x.size(), 1)).has_value());
+  auto x = shuffled_lattice<D>(h);
+  NeighborSearch<D> search(Box<D>{Vec<D>::Zero(), Vec<D>::Constant(0.3)}, 3.1 * h);
+  const std::vector<std::uint8_t> all(x.size(), 1);
+  ASSERT_FALSE(search.build(x, all).has_value());
   const auto every = [](std::size_t) { return true; };
-  linalg::SparseSolver solver;
+  linalg::SparseSolverParams params;
+  params.method = linalg::KrylovMethod::ConjugateGradient;
+  params.preconditioner = linalg::Preconditioner::TwoLevel;
+  params.amg_setup_interval = 100;
+  params.tolerance = 1e-10;
+
+  // A graph Laplacian of the neighbour pairs, shifted by 1e-3 (a smooth error Jacobi is slow to
+  // remove, which the coarse space holds), with b the particles' height.
+  const auto solve = [&](UnknownNumbering& numbering, linalg::SparseSolver& solver) {
+    numbering.update(search, x.size(), every, params, solver);
+    const auto n = static_cast<Eigen::Index>(numbering.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    linalg::Vector b(n), u = linalg::Vector::Zero(n);
+    for (std::size_t k = 0; k < numbering.size(); ++k) {
+      const std::size_t i = numbering.particle_of[k];
+      double diagonal = 1e-3;
+      for (auto j : search.neighbors(i)) {
+        entries.emplace_back(k, numbering.unknown_of[static_cast<std::size_t>(j)], -1.0);
+        diagonal += 1.0;
+      }
+      entries.emplace_back(k, k, diagonal);
+      b[static_cast<Eigen::Index>(k)] = x[i][D - 1];
+    }
+    linalg::SparseMatrix a(n, n);
+    a.setFromTriplets(entries.begin(), entries.end());
+    const auto report = solver.solve(a, b, u, params);
+    std::vector<double> by_particle(x.size());
+    for (std::size_t k = 0; k < numbering.size(); ++k)
+      by_particle[numbering.particle_of[k]] = u[static_cast<Eigen::Index>(k)];
+    return std::pair{report, by_particle};
+  };
   UnknownNumbering numbering;
-
-  linalg::SparseSolverParams kept;
-  kept.preconditioner = linalg::Preconditioner::TwoLevel;
-  kept.amg_setup_interval = 3;
-  EXPECT_TRUE(numbering.update(search, x.size(), every, kept, solver));
-  EXPECT_FALSE(numbering.update(search, x.size(), every, kept, solver));
-  EXPECT_FALSE(numbering.update(search, x.size(), every, kept, solver));
-  EXPECT_TRUE(numbering.update(search, x.size(), every, kept, solver));  // the setup's 4th solve
-  numbering.forget();
-  EXPECT_TRUE(numbering.update(search, x.size(), every, kept, solver));
-  // Other rows than those numbered: renumbered at once.
-  EXPECT_TRUE(numbering.update(
-      search, x.size(), [](std::size_t i) { return i > 0; }, kept, solver));
-
-  // Jacobi keeps nothing: a fresh numbering every time.
-  linalg::SparseSolverParams jacobi;
-  jacobi.amg_setup_interval = 3;
-  EXPECT_TRUE(numbering.update(search, x.size(), every, jacobi, solver));
-  EXPECT_TRUE(numbering.update(search, x.size(), every, jacobi, solver));
+  linalg::SparseSolver solver;
+  const auto [first, u_first] = solve(numbering, solver);
+  ASSERT_TRUE(first.converged);
+  const auto order = numbering.particle_of;
+  for (auto& p : x) p[0] += h / 2.0;
+  ASSERT_FALSE(search.build(x, all).has_value());
+  const auto [moved, u_moved] = solve(numbering, solver);
+  ASSERT_NE(numbering.particle_of, order) << "the test needs a new cell order";
+  ASSERT_TRUE(moved.converged);
+  EXPECT_EQ(moved.iterations, first.iterations);
+  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(u_moved[i], u_first[i], 1e-8) << i;
 }
 
 }  // namespace

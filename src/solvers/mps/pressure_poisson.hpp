@@ -86,10 +86,7 @@ class PressurePoisson {
 
   std::size_t unknowns() const { return unknowns_; }
   /// Drops the solver's kept multigrid hierarchy or two-level coarse space (a checkpoint).
-  void forget_kept_setups() {
-    solver_.forget_kept_setups();
-    numbering_.forget();
-  }
+  void forget_kept_setups() { solver_.forget_kept_setups(); }
   std::size_t nonzeros() const { return static_cast<std::size_t>(matrix_.nonZeros()); }
 
  private:

@@ -48,10 +48,7 @@ class ProjectedViscosity final : public ViscousOperator<D> {
                                               const std::vector<Vec<D>>& velocity,
                                               const std::vector<Vec<D>>& centres) const override;
 
-  void forget_kept_setups() override {
-    solver_.forget_kept_setups();
-    unknowns_.forget();
-  }
+  void forget_kept_setups() override { solver_.forget_kept_setups(); }
 
  private:
   UnknownNumbering unknowns_;

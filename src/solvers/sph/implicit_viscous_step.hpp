@@ -47,10 +47,7 @@ class SphImplicitViscosity {
                             const std::vector<Vec<D>>& wall_velocity,
                             std::vector<Vec<D>>& velocity);
   /// Drops the solver's kept multigrid hierarchy or two-level coarse space (a checkpoint).
-  void forget_kept_setups() {
-    solver_.forget_kept_setups();
-    unknowns_.forget();
-  }
+  void forget_kept_setups() { solver_.forget_kept_setups(); }
 
  private:
   UnknownNumbering unknowns_;
