@@ -5,7 +5,8 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libtomlplusplus-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libhypre-dev libsuitesparse-dev gnuplot-nox
-  python3 clang-format chromium)
+  python3 clang-format chromium
+  libopenblas0-openmp)  # the BLAS of CHOLMOD's supernodal factors (docs/performance.md, P4)
 # libclang-rt-dev is the runtime of Debian's default clang (libclang-rt-14-dev on bookworm).
 [ "${1:-}" = fuzz ] && packages+=(clang libclang-rt-dev libomp-dev)
 missing=()
