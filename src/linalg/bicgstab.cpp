@@ -23,8 +23,10 @@ class RowPasses {
   static constexpr Eigen::Index kSerialEntries = 20000;
   static constexpr Eigen::Index kSerialRows = 50000;
 
-  explicit RowPasses(const SparseMatrix& a)
+  /// eigen_order: each product's sums in Eigen's order (below); otherwise four partial sums.
+  RowPasses(const SparseMatrix& a, bool eigen_order)
       : a_(a),
+        eigen_order_(eigen_order),
         rows_(static_cast<std::size_t>(a.rows())),
         parallel_products_(a.nonZeros() > kSerialEntries && !in_parallel_loop()),
         parallel_updates_(a.rows() > kSerialRows && !in_parallel_loop()),
@@ -38,8 +40,10 @@ class RowPasses {
     over_blocks(parallel_updates_, body);
   }
 
-  /// q = A p, or b - A p with `minus_from`, each (A p)_i as Eigen forms it: a running sum from
-  /// zero over the row in its stored order, added to a zeroed result.
+  /// q = A p, or b - A p with `minus_from`. In Eigen's order each (A p)_i is a running sum from
+  /// zero over the row in its stored order, added to a zeroed result; otherwise four partial
+  /// sums a row, since one running sum waits on each multiply-add's latency (50 entries a row
+  /// in 2D), as the conjugate gradients' product (blocked_rows.hpp).
   void multiply(const double* p, double* q, const double* minus_from = nullptr) const {
     const int* outer = a_.outerIndexPtr();
     const int* inner = a_.innerIndexPtr();
@@ -47,7 +51,14 @@ class RowPasses {
     over_blocks(parallel_products_, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         double sum = 0.0;
-        for (int e = outer[i]; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
+        int e = outer[i];
+        if (!eigen_order_) {
+          double lane[4] = {};
+          for (; e + 4 <= outer[i + 1]; e += 4)
+            for (int l = 0; l < 4; ++l) lane[l] += value[e + l] * p[inner[e + l]];
+          sum = (lane[0] + lane[1]) + (lane[2] + lane[3]);
+        }
+        for (; e < outer[i + 1]; ++e) sum += value[e] * p[inner[e]];
         q[i] = minus_from ? minus_from[i] - (0.0 + sum) : 0.0 + sum;
       }
     });
@@ -68,6 +79,7 @@ class RowPasses {
   }
 
   const SparseMatrix& a_;
+  bool eigen_order_;
   std::size_t rows_;
   bool parallel_products_;
   bool parallel_updates_;
@@ -91,7 +103,7 @@ Vector inverse_diagonal(const SparseMatrix& a, bool jacobi) {
 SolveReport jacobi_bicgstab(const SparseMatrix& a, const Vector& b, Vector& x,
                             const SparseSolverParams& params,
                             const TwoLevelPreconditioner* coarse) {
-  const RowPasses rows(a);
+  const RowPasses rows(a, coarse == nullptr);
   const Vector inverse = inverse_diagonal(a, params.preconditioner != Preconditioner::None);
   Eigen::MatrixXd e;  // the coarse correction, one row an aggregate
   // y += P A_c^-1 P^T of what y = D^-1 was taken of (two_level.hpp)
