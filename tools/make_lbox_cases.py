@@ -43,7 +43,11 @@ pressure_predictor = false   # the verified choice for a yield-stress flow stopp
 viscous_stress = "laplacian"  # the thesis's viscous term (3.8) and (4.3), as it ran the L-box
 {dpmp_settings}
 [solver.pressure]
-preconditioner = "amg"    # 14 pressure iterations a step where Jacobi takes about 120
+# Two-level (Jacobi and an exact solve on aggregates of about 9 particles), its coarse space kept
+# 20 steps: 42 BiCGSTAB iterations a step for No.1 as two phases where hypre's multigrid takes
+# 19 and Jacobi about 120, at half the step (7.3 against 14.1 ms; docs/performance.md)
+preconditioner = "two_level"
+amg_setup_interval = 20
 
 [wall]
 slip = "none"             # the thesis's runs: no slip at the L-box's walls (Section 4.5.2)
