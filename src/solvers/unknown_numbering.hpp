@@ -10,7 +10,6 @@
 // (`amg_setup_interval`, sparse_solver.hpp) is renumbered with it; a kept multigrid hierarchy
 // cannot be, so with one the first numbering stays.
 
-#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -45,12 +44,20 @@ class UnknownNumbering {
       unknown_of[i] = static_cast<int>(particle_of.size());
       particle_of.push_back(i);
     }
-    if (same_rows) {
-      old_row_of_new_.resize(particle_of.size());
-      for (std::size_t k = 0; k < particle_of.size(); ++k)
-        old_row_of_new_[k] = static_cast<std::size_t>(previous_[particle_of[k]]);
-      solver.renumber_rows(old_row_of_new_);
+    if (!same_rows) {  // other rows: nothing kept can follow them
+      solver.forget_kept_setups();
+      return true;
     }
+    old_row_of_new_.resize(particle_of.size());
+    for (std::size_t k = 0; k < particle_of.size(); ++k) {
+      const int old = previous_[particle_of[k]];
+      if (old < 0) {  // as many rows, but not the same particles'
+        solver.forget_kept_setups();
+        return true;
+      }
+      old_row_of_new_[k] = static_cast<std::size_t>(old);
+    }
+    solver.renumber_rows(old_row_of_new_);
     return true;
   }
   std::size_t size() const { return particle_of.size(); }
