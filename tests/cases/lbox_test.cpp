@@ -129,6 +129,41 @@ TEST(LBoxRun, TwoPhasesReportTheirSegregationByZone) {
               1e-8);  // timeseries.csv holds 9 significant digits
 }
 
+// The one-phase concrete No.1 (Table 4.3: 2385 kg/m3, tau_y 21.3 Pa) spread from the 250 mm x
+// 120 mm fill on the no-slip floor: the plane deposit of shallow-layer theory runs out
+// x_f = (3A/2)^(2/3) (rho g / (2 tau_y))^(1/3) from the vertical room's back wall, 0.916 m from
+// the gate face, beyond the 0.7 m room, and stands 43 mm high at the back wall, under the
+// 150 mm opening. In the 100 mm wide box (3D) the side walls hold it more: 0.79 m. The two-phase
+// case (not one Bingham fluid) and a slipping floor (which holds less than tau_y) get no theory.
+TEST(LBoxRun, TheDepositTheorySaysWhetherTheConcreteCanStopInTheBox) {
+  ScratchDir plane("lbox_deposit"), channel("lbox_deposit_3d"), two("lbox_deposit_dpmp"),
+      slip("lbox_deposit_slip");
+  const std::string brief = "--set run.end_time=0.002 --set run.output_interval=0.001";
+  const auto s = testing::run_case_summary("cases/thesis/lbox_no1_spmp.toml", brief, plane);
+  const double area = 0.25 * 0.12, rho_g = 2385.0 * 9.81, tau = 21.3;
+  const double runout = std::pow(1.5 * area, 2.0 / 3.0) * std::cbrt(rho_g / (2.0 * tau));
+  const auto& theory = s["theory"];
+  EXPECT_NEAR(theory["final_flow_distance_m"].get<double>(), runout - 0.12, 1e-9);
+  EXPECT_NEAR(theory["back_height_m"].get<double>(), std::sqrt(2.0 * tau * runout / rho_g), 1e-9);
+  EXPECT_TRUE(theory["reached_end"].get<bool>());
+  bool warned = false;
+  for (const auto& w : s["warnings"])
+    warned = warned || w.get<std::string>().find("cannot stop") != std::string::npos;
+  EXPECT_TRUE(warned);
+
+  const auto s3 = testing::run_case_summary("cases/thesis/lbox_no1_spmp.toml",
+                                            brief + " --set run.dimension=3", channel);
+  const double in_channel = s3["theory"]["final_flow_distance_m"].get<double>();
+  EXPECT_LT(in_channel, runout - 0.12);
+  EXPECT_NEAR(in_channel, 0.791, 0.001);  // the channel deposit's integrals, evaluated apart
+
+  const auto s2 = testing::run_case_summary("cases/thesis/lbox_no1.toml", brief, two);
+  EXPECT_FALSE(s2["theory"].contains("final_flow_distance_m"));
+  const auto ss = testing::run_case_summary("cases/thesis/lbox_no1_spmp.toml",
+                                            brief + " --set wall.slip=free", slip);
+  EXPECT_FALSE(ss["theory"].contains("final_flow_distance_m"));
+}
+
 TEST(LBoxRun, AZoneLongerThanTheHorizontalRoomIsBadInput) {
   ScratchDir scratch("lbox_zone");
   const auto r = testing::run_freshflow(

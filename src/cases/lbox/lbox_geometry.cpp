@@ -26,7 +26,8 @@ class LBox final : public DimensionalGeometry<LBox> {
     BuiltGeometry<D> built;
     built.particles = build_lflow<D>(p_.box, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_lflow_probe<D>(p_.box, unloaded_yield_stress(c.material.rheology),
-                                               c.material.density, c.run.spacing));
+                                               c.material.density, c.run.spacing,
+                                               lflow_deposit_theory<D>(p_.box, c)));
     if (c.aggregate_fill)
       built.probes.push_back(fill_with_aggregate<D>(built.particles, *c.aggregate_fill,
                                                     c.aggregate->density, c.run.spacing,

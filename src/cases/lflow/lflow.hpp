@@ -15,10 +15,13 @@
 // mid-plane. All walls are fixed and slip by the case's `wall.slip` law.
 
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "analysis/bingham_deposit_theory.hpp"
 #include "analysis/probe.hpp"
 #include "analysis/stop_rule.hpp"
+#include "cases/geometry.hpp"
 #include "core/run_params.hpp"
 #include "io/case_reader.hpp"
 #include "solvers/case_particles.hpp"
@@ -78,8 +81,21 @@ LFlowParams read_l_shaped_box(io::CaseReader& reader, const std::string& kind, c
 /// the run ends there), and `bottom_pressure_pa`, the mean pressure of the fluid particles of the
 /// lowest row within one spacing of the vertical room's centre line, over time. `yield_stress` is
 /// the law's unloaded yield stress (Bingham's tau_b; VGM's C_w1); 0 never stops.
+/// `deposit`, where the case has one: the shallow-layer deposit of the fill on the no-slip floor
+/// (bingham_deposit_theory.hpp), given as `theory.final_flow_distance_m` (its run-out from the
+/// gate face, beyond the end wall if it is so), `theory.back_height_m` and `theory.reached_end`,
+/// with a warning when the material cannot stop before the end wall.
 template <int D>
 std::unique_ptr<Probe<D>> make_lflow_probe(const LFlowParams& p, double yield_stress,
-                                           double density, double spacing);
+                                           double density, double spacing,
+                                           std::optional<BinghamDeposit> deposit = std::nullopt);
+
+/// The deposit theory of the fill in the box `p`, for a regularized Bingham fluid of one phase
+/// between walls that do not slip (the plane deposit in 2D, the channel of `p.width` in 3D),
+/// else none: with a slip law the floor does not hold the yield stress, a concrete of two
+/// phases is not one Bingham fluid, and a deposit higher at the back wall than the horizontal
+/// room leans on the vertical room's front wall.
+template <int D>
+std::optional<BinghamDeposit> lflow_deposit_theory(const LFlowParams& p, const CaseContext& c);
 
 }  // namespace freshflow

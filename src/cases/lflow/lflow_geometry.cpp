@@ -23,7 +23,8 @@ class LFlow final : public DimensionalGeometry<LFlow> {
     BuiltGeometry<D> built;
     built.particles = build_lflow<D>(p_, c.run.spacing, c.wall_layers);
     built.probes.push_back(make_lflow_probe<D>(p_, unloaded_yield_stress(c.material.rheology),
-                                               c.material.density, c.run.spacing));
+                                               c.material.density, c.run.spacing,
+                                               lflow_deposit_theory<D>(p_, c)));
     return built;
   }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <variant>
 
 #include "analysis/stop_rule.hpp"
 #include "cases/dam_break/dam_break_probe.hpp"
@@ -36,9 +37,11 @@ double detrended_std(const std::vector<double>& t, const std::vector<double>& y)
 template <int D>
 class LFlowProbe final : public Probe<D> {
  public:
-  LFlowProbe(const LFlowParams& p, double yield_stress, double density, double spacing)
+  LFlowProbe(const LFlowParams& p, double yield_stress, double density, double spacing,
+             std::optional<BinghamDeposit> deposit)
       : params_(p),
-        stop_(stop_speed_threshold(p.stop_reference_time, yield_stress, density, spacing)) {}
+        stop_(stop_speed_threshold(p.stop_reference_time, yield_stress, density, spacing)),
+        deposit_(deposit) {}
 
   void start(const StepView<D>& v) override { measure(v); }
 
@@ -65,6 +68,12 @@ class LFlowProbe final : public Probe<D> {
     s["bottom_pressure_detrended_std_pa"] = detrended_std(window_t_, window_p_);
     s["fill_height_m"] = params_.fill_height;
     if (params_.gate_open_time > 0.0) s["gate_open_time_s"] = params_.gate_open_time;
+    if (deposit_) {
+      auto& theory = s["theory"];
+      theory["final_flow_distance_m"] = deposit_runout();
+      theory["back_height_m"] = deposit_->back_height_m;
+      theory["reached_end"] = deposit_runout() > params_.horizontal_room_length;
+    }
   }
 
   std::vector<std::string> warnings() const override {
@@ -79,6 +88,12 @@ class LFlowProbe final : public Probe<D> {
       out.push_back(
           "lflow: the mortar reached the end of the horizontal room: its run-out is "
           "longer than the room (as series 3 in the experiment)");
+    if (deposit_ && deposit_runout() > params_.horizontal_room_length)
+      out.push_back(fmt::format(
+          "lflow: the Bingham deposit's run-out theory.final_flow_distance_m = {:.3g} m is "
+          "beyond the horizontal room's end wall ({:.3g} m from the gate): the material cannot "
+          "stop before it",
+          deposit_runout(), params_.horizontal_room_length));
     return out;
   }
 
@@ -122,8 +137,12 @@ class LFlowProbe final : public Probe<D> {
     return n > 0 ? sum / n : kNaN;
   }
 
+  /// The deposit's run-out from the gate face (the theory's x_f is from the back wall).
+  double deposit_runout() const { return deposit_->runout_m - params_.gate_x(); }
+
   LFlowParams params_;
   StopRule stop_;
+  std::optional<BinghamDeposit> deposit_;
   double distance_ = 0.0, speed_p95_ = 0.0, bottom_pressure_ = kNaN;
   bool reached_end_ = false, finished_run_ = false;
   std::vector<double> window_t_, window_p_;
@@ -133,11 +152,37 @@ class LFlowProbe final : public Probe<D> {
 
 template <int D>
 std::unique_ptr<Probe<D>> make_lflow_probe(const LFlowParams& p, double yield_stress,
-                                           double density, double spacing) {
-  return std::make_unique<LFlowProbe<D>>(p, yield_stress, density, spacing);
+                                           double density, double spacing,
+                                           std::optional<BinghamDeposit> deposit) {
+  return std::make_unique<LFlowProbe<D>>(p, yield_stress, density, spacing, deposit);
 }
 
-template std::unique_ptr<Probe<2>> make_lflow_probe(const LFlowParams&, double, double, double);
-template std::unique_ptr<Probe<3>> make_lflow_probe(const LFlowParams&, double, double, double);
+/// The fill's area per unit width, fill_height x vertical_room_length, spread from the vertical
+/// room's back wall (the theory's symmetry plane) over the floor, under the vertical room's front
+/// wall.
+template <int D>
+std::optional<BinghamDeposit> lflow_deposit_theory(const LFlowParams& p, const CaseContext& c) {
+  const auto& law = c.material.rheology;
+  if (!std::holds_alternative<RegularizedBingham>(law) || unloaded_yield_stress(law) <= 0.0 ||
+      c.wall.active() || c.aggregate_fill)
+    return std::nullopt;
+  const double width = D == 3 ? p.width : std::numeric_limits<double>::infinity();
+  const auto deposit =
+      bingham_deposit_channel(p.fill_height * p.vertical_room_length, unloaded_yield_stress(law),
+                              c.material.density, c.run.gravity, width);
+  // A deposit higher than the opening under the vertical room's front wall leans on that wall,
+  // which the theory does not have (the mortars of the L-flow between no-slip walls).
+  if (deposit.back_height_m >= p.horizontal_room_height) return std::nullopt;
+  return deposit;
+}
+
+template std::unique_ptr<Probe<2>> make_lflow_probe(const LFlowParams&, double, double, double,
+                                                    std::optional<BinghamDeposit>);
+template std::unique_ptr<Probe<3>> make_lflow_probe(const LFlowParams&, double, double, double,
+                                                    std::optional<BinghamDeposit>);
+template std::optional<BinghamDeposit> lflow_deposit_theory<2>(const LFlowParams&,
+                                                               const CaseContext&);
+template std::optional<BinghamDeposit> lflow_deposit_theory<3>(const LFlowParams&,
+                                                               const CaseContext&);
 
 }  // namespace freshflow
