@@ -33,7 +33,7 @@ method = "imps"
 dimension = 3
 spacing = {spacing}           # m, Table 3.4
 time_step = {time_step}         # s, {time_step_note}; WCSPH's adaptive step stays below it
-end_time = 10.0           # s; the experiments stop within 3.0-6.5 s
+end_time = 15.0           # s; the experiments stop within 3.0-6.5 s, 3D series 2 by the rule at 9.75 s
 output_interval = 0.1     # s
 
 [material]
