@@ -138,7 +138,9 @@ TEST(LBoxRun, TwoPhasesReportTheirSegregationByZone) {
 TEST(LBoxRun, TheDepositTheorySaysWhetherTheConcreteCanStopInTheBox) {
   ScratchDir plane("lbox_deposit"), channel("lbox_deposit_3d"), two("lbox_deposit_dpmp"),
       slip("lbox_deposit_slip");
-  const std::string brief = "--set run.end_time=0.002 --set run.output_interval=0.001";
+  // Two steps at 10 mm: the theory depends on the box and the material alone.
+  const std::string brief =
+      "--set run.spacing=0.01 --set run.end_time=0.002 --set run.output_interval=0.001";
   const auto s = testing::run_case_summary("cases/thesis/lbox_no1_spmp.toml", brief, plane);
   const double area = 0.25 * 0.12, rho_g = 2385.0 * 9.81, tau = 21.3;
   const double runout = std::pow(1.5 * area, 2.0 / 3.0) * std::cbrt(rho_g / (2.0 * tau));
@@ -157,11 +159,13 @@ TEST(LBoxRun, TheDepositTheorySaysWhetherTheConcreteCanStopInTheBox) {
   EXPECT_LT(in_channel, runout - 0.12);
   EXPECT_NEAR(in_channel, 0.791, 0.001);  // the channel deposit's integrals, evaluated apart
 
-  const auto s2 = testing::run_case_summary("cases/thesis/lbox_no1.toml", brief, two);
-  EXPECT_FALSE(s2["theory"].contains("final_flow_distance_m"));
+  const auto s2 = testing::run_case_summary(  // at its own 5 mm, the aggregate's smallest size
+      "cases/thesis/lbox_no1.toml", "--set run.end_time=0.002 --set run.output_interval=0.001",
+      two);
+  EXPECT_FALSE(s2.contains("theory") && s2["theory"].contains("final_flow_distance_m"));
   const auto ss = testing::run_case_summary("cases/thesis/lbox_no1_spmp.toml",
                                             brief + " --set wall.slip=free", slip);
-  EXPECT_FALSE(ss["theory"].contains("final_flow_distance_m"));
+  EXPECT_FALSE(ss.contains("theory") && ss["theory"].contains("final_flow_distance_m"));
 }
 
 TEST(LBoxRun, AZoneLongerThanTheHorizontalRoomIsBadInput) {
